@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(tsesim VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TSESIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TSESIM_WERROR "Treat warnings as errors" OFF)
+
+# Every dependency is a Debian 12 package found through its CMake config or module.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode ida nvecserial sunlinsoldense sunmatrixdense)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt 9 REQUIRED)
+find_package(spdlog 1.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_library(tsesim_warnings INTERFACE)
+target_compile_options(tsesim_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${TSESIM_WERROR}>:-Werror>)
+
+# Version and git revision are regenerated at every build, so run.json never names a stale commit.
+add_custom_target(tsesim_version_header
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/tsesim_version.hpp
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/tsesim_version.hpp)
+
+# One library per stage of the data flow; each globs its own folder so that adding a file needs no edit here.
+function(tsesim_library name dir)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT srcs)
+    # A stage with no sources yet still links, so the program builds while the data flow fills in.
+    set(srcs ${CMAKE_SOURCE_DIR}/cmake/empty_stage.cpp)
+  endif()
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE tsesim_warnings)
+endfunction()
+
+tsesim_library(tsesim_common common)
+add_dependencies(tsesim_common tsesim_version_header)
+target_include_directories(tsesim_common PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(tsesim_common PRIVATE TSESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(tsesim_common PUBLIC nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog Eigen3::Eigen OpenMP::OpenMP_CXX MPI::MPI_CXX)
+
+tsesim_library(tsesim_sph sph)
+target_link_libraries(tsesim_sph PUBLIC tsesim_common)
+
+tsesim_library(tsesim_onedmodel onedmodel)
+target_link_libraries(tsesim_onedmodel PUBLIC tsesim_common SUNDIALS::cvode SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
+
+tsesim_library(tsesim_calib calib)
+target_link_libraries(tsesim_calib PUBLIC tsesim_sph tsesim_onedmodel)
+
+file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
+add_executable(tsesim ${app_srcs})
+target_link_libraries(tsesim PRIVATE tsesim_calib tsesim_sph tsesim_onedmodel tsesim_common CLI11::CLI11 tsesim_warnings)
+target_compile_definitions(tsesim PRIVATE TSESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+if(TSESIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,84 @@
+// tsesim: twin-screw extruder simulation. The subcommands register themselves (app/cmd_*.cpp).
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+
+#include <omp.h>
+#include <spdlog/spdlog.h>
+
+#include "app/command.hpp"
+#include "common/config.hpp"
+#include "common/errors.hpp"
+#include "common/progress.hpp"
+#include "tsesim_version.hpp"
+
+namespace tsesim::app {
+std::vector<CommandInfo>& command_registry() {
+  static std::vector<CommandInfo> r;
+  return r;
+}
+}  // namespace tsesim::app
+
+int main(int argc, char** argv) {
+  using namespace tsesim;
+  using namespace tsesim::app;
+
+  CLI::App cli{"tsesim: co-rotating twin-screw extruder simulation (SPH calibration, element library, 1-D process model)"};
+  cli.set_version_flag("--version", fmt::format("tsesim {} ({})", kVersion, kGitRevision));
+  cli.option_defaults()->always_capture_default();
+  cli.require_subcommand(1);
+  cli.get_formatter()->column_width(40);
+
+  Context ctx;
+  ctx.command_line.assign(argv, argv + argc);
+  bool verbose = false;
+  int threads = 0;
+  cli.add_flag("-q,--quiet", ctx.quiet, "No progress output, warnings and errors only");
+  cli.add_flag("-v,--verbose", verbose, "Debug messages");
+  cli.add_option("-j,--threads", threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)")->check(CLI::NonNegativeNumber);
+
+  auto& registry = command_registry();
+  std::sort(registry.begin(), registry.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
+  std::vector<std::pair<CLI::App*, std::unique_ptr<Command>>> commands;
+  for (const auto& info : registry) {
+    CLI::App* sub = cli.add_subcommand(info.name, info.summary);
+    auto cmd = info.make();
+    cmd->configure(*sub);
+    commands.emplace_back(sub, std::move(cmd));
+  }
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    cli.exit(e);
+    return kExitInputError;
+  }
+
+  spdlog::set_pattern("%^%l%$: %v");
+  spdlog::set_level(ctx.quiet ? spdlog::level::warn : verbose ? spdlog::level::debug : spdlog::level::info);
+  Progress::set_quiet(ctx.quiet);
+  if (threads > 0) omp_set_num_threads(threads);
+
+  for (auto& [sub, cmd] : commands) {
+    if (!sub->parsed()) continue;
+    try {
+      return cmd->run(ctx);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return kExitInputError;
+    } catch (const UnstableRunError& e) {
+      std::fprintf(stderr, "error: simulation unstable: %s\n", e.what());
+      return kExitUnstable;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 1;
+    }
+  }
+  return 1;
+}

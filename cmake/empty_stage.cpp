@@ -1,0 +1,1 @@
+// Stands in for a pipeline stage that has no sources yet, so its library target still exists.

@@ -1,0 +1,256 @@
+#include "common/config.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace tsesim::config {
+
+namespace {
+
+std::string escape_pointer_token(std::string_view key) {
+  std::string out;
+  for (char ch : key) {
+    if (ch == '~') out += "~0";
+    else if (ch == '/') out += "~1";
+    else out += ch;
+  }
+  return out;
+}
+
+const char* type_name(const json& v) {
+  switch (v.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned: return "an integer";
+    case json::value_t::number_float: return "a number";
+    default: return "an unknown value";
+  }
+}
+
+std::string fmt_num(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return fmt::format("{:g}", v);
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::string file, std::string pointer, std::string problem)
+    : InputError(fmt::format("{}: {}: {}", file, pointer.empty() ? "/" : pointer, problem)),
+      file_(std::move(file)),
+      pointer_(std::move(pointer)),
+      problem_(std::move(problem)) {}
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+  if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  if (!has_lo && !has_hi) return "a finite number";
+  if (has_lo && !has_hi) return fmt::format("a number {} {}", lo_open ? ">" : ">=", fmt_num(lo));
+  if (!has_lo) return fmt::format("a number {} {}", hi_open ? "<" : "<=", fmt_num(hi));
+  return fmt::format("a number in {}{}, {}{}", lo_open ? "(" : "[", fmt_num(lo), fmt_num(hi), hi_open ? ")" : "]");
+}
+
+Node::Node(std::shared_ptr<const json> root, std::string file)
+    : root_(std::move(root)),
+      value_(root_.get()),
+      file_(std::make_shared<const std::string>(std::move(file))),
+      pointer_(""),
+      used_(std::make_shared<std::set<std::string>>()) {
+  if (!value_->is_object()) fail_here(fmt::format("expected an object, found {}", type_name(*value_)));
+}
+
+Node::Node(std::shared_ptr<const json> root, const json* value, std::shared_ptr<const std::string> file,
+           std::string pointer)
+    : root_(std::move(root)),
+      value_(value),
+      file_(std::move(file)),
+      pointer_(std::move(pointer)),
+      used_(std::make_shared<std::set<std::string>>()) {
+  if (!value_->is_object()) fail_here(fmt::format("expected an object, found {}", type_name(*value_)));
+}
+
+std::string Node::child_pointer(std::string_view key) const {
+  return pointer_ + "/" + escape_pointer_token(key);
+}
+
+void Node::fail(std::string_view key, const std::string& problem) const {
+  throw ConfigError(*file_, child_pointer(key), problem);
+}
+
+void Node::fail_here(const std::string& problem) const { throw ConfigError(*file_, pointer_, problem); }
+
+const json* Node::find(std::string_view key) const {
+  auto it = value_->find(std::string(key));
+  if (it == value_->end()) return nullptr;
+  used_->insert(std::string(key));
+  return &*it;
+}
+
+bool Node::has(std::string_view key) const { return value_->contains(std::string(key)); }
+
+void Node::allow(std::string_view key) const { used_->insert(std::string(key)); }
+
+const json& Node::require(std::string_view key, json::value_t type, const char* expected) const {
+  const json* v = find(key);
+  if (!v) fail(key, fmt::format("missing key; expected {}", expected));
+  const bool ok = type == json::value_t::number_float ? v->is_number() : v->type() == type;
+  if (!ok) fail(key, fmt::format("expected {}, found {}", expected, type_name(*v)));
+  return *v;
+}
+
+double Node::checked_number(std::string_view key, const json& v, Range r) const {
+  if (!v.is_number()) fail(key, fmt::format("expected {}, found {}", r.describe(), type_name(v)));
+  const double x = v.get<double>();
+  if (!r.contains(x)) fail(key, fmt::format("expected {}, found {}", r.describe(), fmt_num(x)));
+  return x;
+}
+
+double Node::number(std::string_view key, Range r) const {
+  const json* v = find(key);
+  if (!v) fail(key, fmt::format("missing key; expected {}", r.describe()));
+  return checked_number(key, *v, r);
+}
+
+double Node::number_or(std::string_view key, double fallback, Range r) const {
+  const json* v = find(key);
+  return v ? checked_number(key, *v, r) : fallback;
+}
+
+long Node::integer(std::string_view key, long lo, long hi) const {
+  const std::string expected = fmt::format("an integer in [{}, {}]", lo, hi);
+  const json* v = find(key);
+  if (!v) fail(key, "missing key; expected " + expected);
+  if (!v->is_number_integer()) fail(key, fmt::format("expected {}, found {}", expected, type_name(*v)));
+  const long x = v->get<long>();
+  if (x < lo || x > hi) fail(key, fmt::format("expected {}, found {}", expected, x));
+  return x;
+}
+
+long Node::integer_or(std::string_view key, long fallback, long lo, long hi) const {
+  return has(key) ? integer(key, lo, hi) : fallback;
+}
+
+bool Node::boolean(std::string_view key) const { return require(key, json::value_t::boolean, "a boolean").get<bool>(); }
+
+bool Node::boolean_or(std::string_view key, bool fallback) const { return has(key) ? boolean(key) : fallback; }
+
+std::string Node::string(std::string_view key) const {
+  return require(key, json::value_t::string, "a string").get<std::string>();
+}
+
+std::string Node::string_or(std::string_view key, std::string fallback) const {
+  return has(key) ? string(key) : fallback;
+}
+
+std::string Node::choice(std::string_view key, const std::vector<std::string>& allowed) const {
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+  const json* v = find(key);
+  if (!v) fail(key, "missing key; expected one of " + list);
+  if (!v->is_string()) fail(key, fmt::format("expected one of {}, found {}", list, type_name(*v)));
+  const std::string s = v->get<std::string>();
+  for (const auto& a : allowed)
+    if (a == s) return s;
+  fail(key, fmt::format("expected one of {}, found \"{}\"", list, s));
+}
+
+std::string Node::choice_or(std::string_view key, std::string fallback, const std::vector<std::string>& allowed) const {
+  return has(key) ? choice(key, allowed) : fallback;
+}
+
+Node Node::object(std::string_view key) const {
+  const json& v = require(key, json::value_t::object, "an object");
+  return Node(root_, &v, file_, child_pointer(key));
+}
+
+std::optional<Node> Node::object_if(std::string_view key) const {
+  if (!has(key)) return std::nullopt;
+  return object(key);
+}
+
+std::vector<Node> Node::objects(std::string_view key, std::size_t min_size) const {
+  const json& v = require(key, json::value_t::array, "an array of objects");
+  if (v.size() < min_size) fail(key, fmt::format("expected at least {} entries, found {}", min_size, v.size()));
+  std::vector<Node> out;
+  out.reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(Node(root_, &v[i], file_, fmt::format("{}/{}", child_pointer(key), i)));
+  return out;
+}
+
+std::vector<double> Node::numbers(std::string_view key, Range r, std::size_t min_size) const {
+  const json& v = require(key, json::value_t::array, "an array of numbers");
+  if (v.size() < min_size) fail(key, fmt::format("expected at least {} numbers, found {}", min_size, v.size()));
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!v[i].is_number() || !r.contains(v[i].get<double>()))
+      throw ConfigError(*file_, fmt::format("{}/{}", child_pointer(key), i),
+                        fmt::format("expected {}, found {}", r.describe(),
+                                    v[i].is_number() ? fmt_num(v[i].get<double>()) : type_name(v[i])));
+    out.push_back(v[i].get<double>());
+  }
+  return out;
+}
+
+void Node::done() const {
+  for (auto it = value_->begin(); it != value_->end(); ++it) {
+    if (!used_->count(it.key())) {
+      fail(it.key(), "unknown key (misspelt, or not valid here)");
+    }
+  }
+}
+
+Node parse(const std::string& text, const std::string& file) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann reports a byte offset; turn it into line and column for a person.
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+    }
+    throw ConfigError(file, "", fmt::format("not valid JSON at line {}, column {}: {}", line, col, e.what()));
+  }
+  return Node(std::make_shared<const json>(std::move(doc)), file);
+}
+
+Node load(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path.string(), "", "cannot open file (does it exist and is it readable?)");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse(ss.str(), path.string());
+}
+
+std::filesystem::path config_root() {
+  if (const char* env = std::getenv("TSESIM_CONFIG_DIR")) return env;
+  return std::filesystem::path(TSESIM_SOURCE_DIR) / "configs";
+}
+
+std::filesystem::path resolve(const std::string& name, const std::string& kind, const std::filesystem::path& base_dir) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> tried;
+  tried.emplace_back(name);
+  if (!base_dir.empty()) tried.push_back(base_dir / name);
+  tried.push_back(config_root() / kind / (name + ".json"));
+  for (const auto& p : tried)
+    if (fs::is_regular_file(p)) return p;
+  std::string list;
+  for (const auto& p : tried) list += "\n  " + p.string();
+  throw InputError(fmt::format("no {} config named \"{}\"; looked for:{}", kind, name, list));
+}
+
+}  // namespace tsesim::config

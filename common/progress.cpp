@@ -1,0 +1,78 @@
+#include "common/progress.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "common/parallel.hpp"
+
+namespace tsesim {
+
+namespace {
+bool g_quiet = false;
+}
+
+void Progress::set_quiet(bool q) { g_quiet = q; }
+bool Progress::quiet() { return g_quiet; }
+
+std::string Progress::format_duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--";
+  const long t = std::lround(s);
+  if (t >= 3600) return fmt::format("{}:{:02}:{:02}", t / 3600, (t / 60) % 60, t % 60);
+  return fmt::format("{}:{:02}", t / 60, t % 60);
+}
+
+Progress::Progress(std::string label, double total, std::string unit)
+    : label_(std::move(label)),
+      unit_(std::move(unit)),
+      total_(total),
+      tty_(::isatty(::fileno(stderr)) != 0),
+      out_(stderr),
+      t0_(std::chrono::steady_clock::now()),
+      last_draw_(t0_),
+      interval_s_(tty_ ? 0.2 : 10.0) {}
+
+Progress::~Progress() {
+  if (!finished_ && tty_ && !g_quiet && is_output_rank()) std::fputc('\n', out_);
+}
+
+void Progress::update(double done) {
+  if (g_quiet || !is_output_rank()) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - last_draw_).count() < interval_s_) return;
+  last_draw_ = now;
+  draw(done, false);
+}
+
+void Progress::finish() {
+  if (finished_) return;
+  finished_ = true;
+  if (g_quiet || !is_output_rank()) return;
+  draw(total_, true);
+  if (tty_) std::fputc('\n', out_);
+  std::fflush(out_);
+}
+
+void Progress::draw(double done, bool final) {
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  const double frac = total_ > 0 ? std::clamp(done / total_, 0.0, 1.0) : 1.0;
+  const double rate = elapsed > 0 ? done / elapsed : 0.0;
+  const double eta = rate > 0 ? (total_ - done) / rate : NAN;
+  const std::string tail = final ? fmt::format("done in {}", format_duration(elapsed))
+                                 : fmt::format("ETA {}", format_duration(eta));
+  if (tty_) {
+    constexpr int width = 30;
+    const int filled = static_cast<int>(frac * width);
+    fmt::print(out_, "\r{} [{}{}] {:5.1f}% {:.4g} {}/s {}   ", label_, std::string(filled, '#'),
+               std::string(width - filled, '.'), 100 * frac, rate, unit_, tail);
+  } else {
+    fmt::print(out_, "{}: {:.6g}/{:.6g} {} ({:.1f}%), {:.4g} {}/s, {}\n", label_, done, total_, unit_, 100 * frac, rate,
+               unit_, tail);
+  }
+  std::fflush(out_);
+}
+
+}  // namespace tsesim

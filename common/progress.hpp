@@ -1,0 +1,38 @@
+#pragma once
+// Progress of a long run: a bar with rate and ETA on a terminal, a plain line every few seconds otherwise,
+// nothing with --quiet. Updates are cheap (a clock read), so callers may call update() every step.
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+namespace tsesim {
+
+class Progress {
+ public:
+  // `total` in `unit`s (steps, revolutions, runs). Set quiet globally with Progress::set_quiet.
+  Progress(std::string label, double total, std::string unit);
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  void update(double done);
+  // Prints the final line (and a newline on a terminal).
+  void finish();
+
+  static void set_quiet(bool q);
+  static bool quiet();
+  // Formats seconds as h:mm:ss or m:ss.
+  static std::string format_duration(double seconds);
+
+ private:
+  void draw(double done, bool final);
+
+  std::string label_, unit_;
+  double total_;
+  bool tty_, finished_ = false;
+  std::FILE* out_;
+  std::chrono::steady_clock::time_point t0_, last_draw_;
+  double interval_s_;
+};
+
+}  // namespace tsesim

@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per area; each globs its folder. Tests find shipped configs through TSESIM_SOURCE_DIR.
+function(tsesim_test_area area)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(test_${area} ${srcs})
+  target_link_libraries(test_${area} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main tsesim_warnings)
+  target_compile_definitions(test_${area} PRIVATE TSESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TSESIM_BINARY="$<TARGET_FILE:tsesim>")
+  add_dependencies(test_${area} tsesim)
+  gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+tsesim_test_area(common tsesim_common)
+tsesim_test_area(cli tsesim_common)
+tsesim_test_area(geometry tsesim_sph)
+tsesim_test_area(sph tsesim_sph)
+tsesim_test_area(onedmodel tsesim_onedmodel)
+tsesim_test_area(calib tsesim_calib)

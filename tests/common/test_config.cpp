@@ -1,0 +1,99 @@
+// The validation layer: each kind of error names the file, the JSON pointer and what was expected.
+#include <gtest/gtest.h>
+
+#include "common/config.hpp"
+
+using tsesim::config::ConfigError;
+using tsesim::config::Node;
+using tsesim::config::parse;
+using tsesim::config::Range;
+
+namespace {
+
+ConfigError capture(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no ConfigError thrown";
+  return ConfigError("", "", "");
+}
+
+const char* kDoc = R"({"name": "C15", "pitch_mm": 15.0, "flights": 3, "hand": "right",
+  "elements": [{"length_mm": 10}, {"length_mm": -1}], "nested": {"gap_mm": 0.15}})";
+
+}  // namespace
+
+TEST(Config, ReadsValidValues) {
+  Node n = parse(kDoc, "c15.json");
+  EXPECT_EQ(n.string("name"), "C15");
+  EXPECT_DOUBLE_EQ(n.number("pitch_mm", Range::positive()), 15.0);
+  EXPECT_EQ(n.integer("flights", 1, 3), 3);
+  EXPECT_EQ(n.choice("hand", {"right", "left"}), "right");
+  EXPECT_DOUBLE_EQ(n.number_or("missing_mm", 2.5), 2.5);
+  EXPECT_DOUBLE_EQ(n.object("nested").number("gap_mm"), 0.15);
+  auto els = n.objects("elements");
+  ASSERT_EQ(els.size(), 2u);
+  EXPECT_EQ(els[1].pointer(), "/elements/1");
+  EXPECT_NO_THROW(n.done());
+}
+
+TEST(Config, UnknownKeyIsNamed) {
+  Node n = parse(R"({"pitch_mm": 15, "pitch": 15})", "e.json");
+  n.number("pitch_mm");
+  auto e = capture([&] { n.done(); });
+  EXPECT_EQ(e.file(), "e.json");
+  EXPECT_EQ(e.pointer(), "/pitch");
+  EXPECT_NE(e.problem().find("unknown key"), std::string::npos);
+}
+
+TEST(Config, MissingKeyIsNamed) {
+  Node n = parse(R"({"nested": {}})", "m.json");
+  auto e = capture([&] { n.object("nested").number("gap_mm", Range::positive()); });
+  EXPECT_EQ(e.pointer(), "/nested/gap_mm");
+  EXPECT_NE(e.problem().find("missing"), std::string::npos);
+  EXPECT_NE(e.problem().find("> 0"), std::string::npos);
+}
+
+TEST(Config, WrongTypeIsNamed) {
+  Node n = parse(R"({"pitch_mm": "fifteen", "flights": 2.5})", "t.json");
+  auto e = capture([&] { n.number("pitch_mm"); });
+  EXPECT_EQ(e.pointer(), "/pitch_mm");
+  EXPECT_NE(e.problem().find("found a string"), std::string::npos);
+  auto e2 = capture([&] { n.integer("flights", 1, 3); });
+  EXPECT_NE(e2.problem().find("an integer"), std::string::npos);
+}
+
+TEST(Config, OutOfRangeNamesArrayIndex) {
+  Node n = parse(kDoc, "r.json");
+  auto els = n.objects("elements");
+  auto e = capture([&] { els[1].number("length_mm", Range::positive()); });
+  EXPECT_EQ(e.pointer(), "/elements/1/length_mm");
+  EXPECT_NE(e.problem().find("found -1"), std::string::npos);
+}
+
+TEST(Config, BadChoiceListsAllowed) {
+  Node n = parse(R"({"hand": "up"})", "h.json");
+  auto e = capture([&] { n.choice("hand", {"right", "left"}); });
+  EXPECT_NE(e.problem().find("\"right\", \"left\""), std::string::npos);
+  EXPECT_NE(e.problem().find("\"up\""), std::string::npos);
+}
+
+TEST(Config, SyntaxErrorGivesLine) {
+  auto e = capture([] { parse("{\n  \"a\": 1,\n  \"b\": }\n", "s.json"); });
+  EXPECT_EQ(e.file(), "s.json");
+  EXPECT_NE(e.problem().find("line 3"), std::string::npos);
+}
+
+TEST(Config, MissingFileIsConfigError) {
+  auto e = capture([] { tsesim::config::load("/nonexistent/dir/x.json"); });
+  EXPECT_EQ(e.file(), "/nonexistent/dir/x.json");
+}
+
+TEST(Config, RangeDescriptions) {
+  EXPECT_EQ(Range::positive().describe(), "a number > 0");
+  EXPECT_EQ(Range::closed(0, 1).describe(), "a number in [0, 1]");
+  EXPECT_FALSE(Range::positive().contains(0.0));
+  EXPECT_FALSE(Range::any().contains(std::numeric_limits<double>::quiet_NaN()));
+}
