@@ -32,8 +32,12 @@ add_custom_target(tsesim_version_header
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/tsesim_version.hpp)
 
 # One library per stage of the data flow; each globs its own folder so that adding a file needs no edit here.
-function(tsesim_library name dir)
-  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+function(tsesim_library name)
+  set(srcs "")
+  foreach(dir IN LISTS ARGN)
+    file(GLOB_RECURSE found CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
+    list(APPEND srcs ${found})
+  endforeach()
   if(NOT srcs)
     # A stage with no sources yet still links, so the program builds while the data flow fills in.
     set(srcs ${CMAKE_SOURCE_DIR}/cmake/empty_stage.cpp)
@@ -49,8 +53,11 @@ target_include_directories(tsesim_common PUBLIC ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(tsesim_common PRIVATE TSESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(tsesim_common PUBLIC nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog Eigen3::Eigen OpenMP::OpenMP_CXX MPI::MPI_CXX)
 
-tsesim_library(tsesim_sph sph)
-target_link_libraries(tsesim_sph PUBLIC tsesim_common)
+tsesim_library(tsesim_geometry sph/geometry)
+target_link_libraries(tsesim_geometry PUBLIC tsesim_common)
+
+tsesim_library(tsesim_sph sph/solver sph/scene sph/diagnostics)
+target_link_libraries(tsesim_sph PUBLIC tsesim_geometry)
 
 tsesim_library(tsesim_onedmodel onedmodel)
 target_link_libraries(tsesim_onedmodel PUBLIC tsesim_common SUNDIALS::cvode SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)

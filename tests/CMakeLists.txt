@@ -16,7 +16,7 @@ endfunction()
 
 tsesim_test_area(common tsesim_common)
 tsesim_test_area(cli tsesim_common)
-tsesim_test_area(geometry tsesim_sph)
+tsesim_test_area(geometry tsesim_geometry)
 tsesim_test_area(sph tsesim_sph)
 tsesim_test_area(onedmodel tsesim_onedmodel)
 tsesim_test_area(calib tsesim_calib)
