@@ -74,3 +74,7 @@ if(TSESIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
