@@ -1,0 +1,94 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "calib/characteristic_fit.hpp"
+#include "common/errors.hpp"
+
+using namespace tsesim::calib;
+
+namespace {
+
+// Points on Δp* = A2 (1 - V*/A1), P* = B2 (1 - V*/B1).
+std::vector<OperatingPoint> conveying(const std::vector<double>& v, double A1, double A2, double B1, double B2) {
+  std::vector<OperatingPoint> p;
+  for (double x : v) p.push_back({x, A2 * (1 - x / A1), B2 * (1 - x / B1)});
+  return p;
+}
+
+}  // namespace
+
+TEST(CalibCharacteristicFit, ExactConveyingPointsGiveTheAxisIntercepts) {
+  const auto p = conveying({0.05, 0.15, 0.25}, 0.3, 12.0, 0.9, 8.0);
+  const auto c = fit_characteristic(p, false);
+  EXPECT_FALSE(c.neutral);
+  EXPECT_NEAR(c.A1.value, 0.3, 1e-12);
+  EXPECT_NEAR(c.A2.value, 12.0, 1e-12);
+  EXPECT_NEAR(c.B1.value, 0.9, 1e-12);
+  EXPECT_NEAR(c.B2.value, 8.0, 1e-12);
+  EXPECT_NEAR(c.A1.stderr_value, 0.0, 1e-10);
+  EXPECT_NEAR(c.r2_pressure, 1.0, 1e-12);
+  EXPECT_NEAR(c.r2_power, 1.0, 1e-12);
+}
+
+TEST(CalibCharacteristicFit, PropagatedErrorsOfTheInterceptsMatchTheirScatter) {
+  // Noise σ = 0.1 on Δp* and P* at five points. A1 = -a/b is non-linear, but at this noise its relative error is
+  // ~1 % and the delta method holds. Variances are compared (the mean of the stderr is biased low by c4 = 0.92 at
+  // 3 degrees of freedom; the mean of its square is not): the scatter's sampling error is sqrt(2/R) = 1.6 %, the
+  // reported one's sqrt(2/3/R) = 0.9 %, and 10 % is allowed (about five of their combined error).
+  const std::vector<double> v{0.0, 0.07, 0.14, 0.21, 0.28};
+  const int R = 8000;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0.0, 0.1);
+  std::vector<double> a1, b1;
+  double var_a1 = 0, var_b1 = 0;
+  for (int r = 0; r < R; ++r) {
+    auto p = conveying(v, 0.3, 12.0, 0.9, 8.0);
+    for (auto& q : p) q.dp_star += g(rng), q.p_star += g(rng);
+    const auto c = fit_characteristic(p, false);
+    a1.push_back(c.A1.value), b1.push_back(c.B1.value);
+    var_a1 += c.A1.stderr_value * c.A1.stderr_value / R, var_b1 += c.B1.stderr_value * c.B1.stderr_value / R;
+  }
+  auto variance = [](const std::vector<double>& x) {
+    double m = 0, s = 0;
+    for (double e : x) m += e / x.size();
+    for (double e : x) s += (e - m) * (e - m) / (x.size() - 1);
+    return s;
+  };
+  EXPECT_NEAR(var_a1, variance(a1), 0.1 * variance(a1));
+  EXPECT_NEAR(var_b1, variance(b1), 0.1 * variance(b1));
+}
+
+TEST(CalibCharacteristicFit, PowerPointsAreWeightedByTheirErrors) {
+  // Three points on P* = 8 (1 - V*/0.9) with small errors and one far off with a huge one: the fit keeps the line.
+  auto p = conveying({0.05, 0.15, 0.25, 0.2}, 0.3, 12.0, 0.9, 8.0);
+  for (auto& q : p) q.p_star_stderr = 0.01;
+  p[3].p_star += 3.0;
+  p[3].p_star_stderr = 100.0;
+  const auto c = fit_characteristic(p, false);
+  EXPECT_NEAR(c.B2.value, 8.0, 1e-3);
+  EXPECT_NEAR(c.B1.value, 0.9, 1e-3);
+}
+
+TEST(CalibCharacteristicFit, FlowNeutralElementGivesA0AndB0) {
+  // Δp* = -A0 V* with A0 = 40 and a constant P* = 6 with a stated error.
+  std::vector<OperatingPoint> p;
+  for (double v : {-0.1, 0.04, 0.1}) p.push_back({v, -40 * v, 6.0, 0.05});
+  p[1].p_star = 6.02;
+  const auto c = fit_characteristic(p, true);
+  EXPECT_TRUE(c.neutral);
+  EXPECT_NEAR(c.A0.value, 40.0, 1e-12);
+  EXPECT_NEAR(c.A0.stderr_value, 0.0, 1e-10);
+  EXPECT_NEAR(c.B0.value, 6.02 / 3 + 4.0, 1e-12);
+  EXPECT_NEAR(c.B0.stderr_value, 0.05 / std::sqrt(3.0), 1e-12);  // χ^2 = 0.107 < dof 2: stated errors stand
+  EXPECT_TRUE(std::isnan(c.r2_power));
+}
+
+TEST(CalibCharacteristicFit, RejectsTooFewPoints) {
+  const auto one = conveying({0.1}, 0.3, 12.0, 0.9, 8.0);
+  EXPECT_THROW(fit_characteristic(one, false), tsesim::InputError);
+  EXPECT_NO_THROW(fit_characteristic(one, true));
+  EXPECT_THROW(fit_characteristic(std::vector<OperatingPoint>{}, true), tsesim::InputError);
+}
