@@ -57,7 +57,7 @@ Segregation segregation(std::span<const double> x, std::span<const double> y, st
     const double fx = std::floor((x[i] - lattice.lo.x()) * inv);
     const double fy = std::floor((y[i] - lattice.lo.y()) * inv);
     const double fz = std::floor((z[i] - lattice.lo.z()) * inv);
-    if (fx < 0 || fy < 0 || fz < 0) continue;
+    if (!(fx >= 0.0 && fy >= 0.0 && fz >= 0.0)) continue;  // also drops non-finite positions
     const auto ix = static_cast<std::size_t>(fx), iy = static_cast<std::size_t>(fy), iz = static_cast<std::size_t>(fz);
     if (ix >= g.nx || iy >= g.ny || iz >= g.nz) continue;
     ++counts[((iz * g.ny + iy) * g.nx + ix) * ns + labels[i]];

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "calib/characteristic_fit.hpp"
+#include "calib/characteristic_json.hpp"
 #include "common/errors.hpp"
 
 using namespace tsesim::calib;
@@ -91,4 +92,16 @@ TEST(CalibCharacteristicFit, RejectsTooFewPoints) {
   EXPECT_THROW(fit_characteristic(one, false), tsesim::InputError);
   EXPECT_NO_THROW(fit_characteristic(one, true));
   EXPECT_THROW(fit_characteristic(std::vector<OperatingPoint>{}, true), tsesim::InputError);
+}
+
+TEST(CalibCharacteristicFit, JsonNamesTheCoefficientsOfItsKind) {
+  const auto c = fit_characteristic(conveying({0.05, 0.15, 0.25}, 0.3, 12.0, 0.9, 8.0), false);
+  const auto j = characteristic_json(c);
+  EXPECT_NEAR(j["A1"].get<double>(), 0.3, 1e-12);
+  EXPECT_TRUE(j.contains("B2_stderr"));
+  EXPECT_FALSE(j.contains("A0"));
+  std::vector<OperatingPoint> p{{-0.1, 4.0, 6.0}, {0.1, -4.0, 6.0}};
+  const auto n = characteristic_json(fit_characteristic(p, true));
+  EXPECT_NEAR(n["A0"].get<double>(), 40.0, 1e-12);
+  EXPECT_FALSE(n.contains("A1"));
 }
