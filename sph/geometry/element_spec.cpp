@@ -1,0 +1,49 @@
+#include "sph/geometry/element_spec.hpp"
+
+#include <numbers>
+
+namespace tsesim::geometry {
+
+using config::Range;
+
+MachineSpec read_machine(const config::Node& n) {
+  MachineSpec m;
+  m.name = n.string("name");
+  m.flights = static_cast<int>(n.integer("flights", 1, 3));
+  m.barrel_bore = 1e-3 * n.number("barrel_bore_mm", Range::positive());
+  m.screw_outer_diameter = 1e-3 * n.number("screw_outer_diameter_mm", Range::positive());
+  m.centerline_distance = 1e-3 * n.number("centerline_distance_mm", Range::positive());
+  m.screw_screw_clearance = 1e-3 * n.number("screw_screw_clearance_mm", Range::non_negative());
+  m.note = n.string_or("note", "");
+  n.done();
+  if (!(m.screw_outer_diameter < m.barrel_bore))
+    n.fail("screw_outer_diameter_mm", "expected a screw outer diameter smaller than barrel_bore_mm");
+  return m;
+}
+
+ElementSpec read_element(const config::Node& n) {
+  ElementSpec e;
+  e.name = n.string("name");
+  e.machine = n.string("machine");
+  e.type = n.choice("type", {"conveying", "kneading"}) == "conveying" ? ElementType::conveying : ElementType::kneading;
+  e.hand = n.choice("hand", {"right", "left"}) == "right" ? 1 : -1;
+  if (e.type == ElementType::conveying) {
+    e.pitch = 1e-3 * n.number("pitch_mm", Range::positive());
+    e.length = 1e-3 * n.number("length_mm", Range::positive());
+  } else {
+    e.disc_width = 1e-3 * n.number("disc_width_mm", Range::positive());
+    e.discs = static_cast<int>(n.integer("discs", 1, 1000));
+    e.stagger = n.number("stagger_deg", Range::open_closed(0.0, 180.0)) * std::numbers::pi / 180.0;
+    e.disc_tip_clearance = 1e-3 * n.number("disc_tip_clearance_mm", Range::positive());
+    e.length = e.disc_width * e.discs;
+  }
+  if (n.has("screw_barrel_clearance_mm"))
+    e.screw_barrel_clearance = 1e-3 * n.number("screw_barrel_clearance_mm", Range::positive());
+  if (n.has("screw_screw_clearance_mm"))
+    e.screw_screw_clearance = 1e-3 * n.number("screw_screw_clearance_mm", Range::non_negative());
+  e.note = n.string_or("note", "");
+  n.done();
+  return e;
+}
+
+}  // namespace tsesim::geometry
