@@ -1,0 +1,65 @@
+// tsesim validate: the SPH solver against the exact solutions of DESIGN.md §6.
+#include <cstdio>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "app/command.hpp"
+#include "sph/scene/validation.hpp"
+
+namespace tsesim::app {
+namespace {
+
+class ValidateCommand : public Command {
+ public:
+  void configure(CLI::App& sub) override {
+    sub.add_option("case", case_, "Case: poiseuille, couette, taylor_couette, annulus (all when omitted)")
+        ->check(CLI::IsMember(sph::validation_cases()));
+    sub.add_flag("--json", json_, "Print a JSON list of {case, measured, exact, rel_error} instead of a table");
+    sub.add_option("--resolution", opt_.resolution, "Particles across the channel or gap [-]")
+        ->check(CLI::Range(8, 200));
+    sub.add_option("--viscous-times", opt_.viscous_times, "Run length in viscous times W^2/nu [-]")
+        ->check(CLI::PositiveNumber);
+    sub.add_option("--wall-beta-max", opt_.wall_beta_max,
+                   "Cap of the no-slip ghost velocity ratio of the wall model [-]")
+        ->check(CLI::PositiveNumber);
+    sub.add_option("--kernel", kernel_, "SPH kernel [-]")->check(CLI::IsMember({"cubic_spline", "wendland_c2"}));
+  }
+
+  int run(const Context&) override {
+    opt_.kernel = sph::kernel_from_name(kernel_);
+    std::vector<std::string> cases = case_.empty() ? sph::validation_cases() : std::vector<std::string>{case_};
+    nlohmann::json out = nlohmann::json::array();
+    if (!json_)
+      std::printf("%-24s %14s %14s %10s %9s %8s %10s %12s\n", "case", "measured", "exact", "rel_error",
+                  "particles", "steps", "seconds", "psteps/s");
+    for (const auto& c : cases) {
+      for (const auto& r : sph::run_validation(c, opt_)) {
+        if (json_) {
+          out.push_back({{"case", r.name}, {"measured", r.measured}, {"exact", r.exact}, {"rel_error", r.rel_error},
+                         {"quantity", r.quantity}, {"particles", r.particles}, {"steps", r.steps},
+                         {"seconds", r.seconds}, {"particle_steps_per_s", r.particle_steps_per_s},
+                         {"pair_interactions_per_s", r.pairs_per_s}});
+        } else {
+          std::printf("%-24s %14.6e %14.6e %10.3e %9ld %8ld %10.2f %12.3e\n", r.name.c_str(), r.measured, r.exact,
+                      r.rel_error, r.particles, r.steps, r.seconds, r.particle_steps_per_s);
+          std::fflush(stdout);
+          spdlog::debug("{}: {}; {:.3e} pair interactions/s", r.name, r.quantity, r.pairs_per_s);
+        }
+      }
+    }
+    if (json_) std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+
+ private:
+  std::string case_, kernel_ = "cubic_spline";
+  bool json_ = false;
+  sph::ValidationOptions opt_;
+};
+
+}  // namespace
+TSESIM_REGISTER_COMMAND(ValidateCommand, "validate", 30, "SPH solver against exact solutions (Poiseuille, Couette, Taylor-Couette, annulus)");
+}  // namespace tsesim::app

@@ -1,0 +1,26 @@
+#pragma once
+// Initial particles: a simple cubic lattice at spacing dx over the box, kept where the fluid is. Each
+// particle carries mass rho0 dx^3 (set by the Simulation).
+#include <functional>
+
+#include "sph/geometry/wall.hpp"
+#include "sph/solver/box.hpp"
+#include "sph/solver/particles.hpp"
+
+namespace tsesim::sph {
+
+using FluidPredicate = std::function<bool(const Eigen::Vector3d&)>;
+
+// Lattice points lo + (i + 1/2) dx. A periodic axis must hold a whole number of spacings (else the lattice
+// would not match itself across the seam): InputError otherwise.
+Particles fill_lattice(const Box& box, double dx, const FluidPredicate& in_fluid);
+
+// Rings for the space between coaxial cylinders about the z axis (radii r1 < r2) over z in [z0, z0 + L):
+// radii r1 + (k + 1/2) dx, each ring evenly divided at about dx, layers at z0 + (l + 1/2) dx. Every
+// particle then starts dx/2 or more from both walls, as on a plane wall, which a cubic lattice cannot do.
+Particles fill_rings(double r1, double r2, double z0, double length, double dx);
+
+// The fluid is where every wall's signed distance at t = 0 is at least `min_distance`.
+FluidPredicate fluid_side_of(const geometry::WallSet& walls, double min_distance = 0.0);
+
+}  // namespace tsesim::sph

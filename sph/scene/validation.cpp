@@ -1,0 +1,216 @@
+#include "sph/scene/validation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "common/errors.hpp"
+#include "sph/geometry/simple_walls.hpp"
+#include "sph/scene/lattice.hpp"
+#include "sph/solver/simulation.hpp"
+
+namespace tsesim::sph {
+
+namespace {
+
+using geometry::CylinderWall;
+using geometry::PlaneWall;
+constexpr double kPi = 3.14159265358979323846;
+
+// Shared physical set-up: a melt-like fluid (rho0 = 1000 kg/m3, eta = 0.1 Pa s) at dx = 0.1 mm. The wall
+// speed or body force is chosen for a reference velocity u_ref = 1 cm/s, so Re = u_ref W/nu <= 0.3 and
+// c = 1 m/s keeps Mach at 0.01, density variations well below 1e-3 and the CFL step (Eq. 3.23) above the
+// viscous one (Eq. 3.24).
+constexpr double kDx = 1.0e-4, kRho = 1000.0, kEta = 0.1, kNu = kEta / kRho, kURef = 0.01;
+constexpr int kThinLayers = 8;  // z extent in dx: the smallest periodic axis with 3 kernel supports (h = 1.2 dx)
+
+Setup base_setup(const ValidationOptions& opt) {
+  Setup s;
+  s.fluid.density = kRho;
+  s.fluid.viscosity = kEta;
+  s.fluid.sound_speed = 1.0;
+  s.fluid.background_pressure = 0.0;
+  s.numerics.dx = kDx;
+  s.numerics.kernel = opt.kernel;
+  s.numerics.wall_beta_max = opt.wall_beta_max;
+  return s;
+}
+
+// Runs to `t_end` and averages `sample` over the last fifth of the run, when the flow is steady.
+struct RunStats {
+  double mean = 0.0;
+  long particles = 0, steps = 0;
+  double seconds = 0.0, particle_steps_per_s = 0.0, pairs_per_s = 0.0;
+};
+
+RunStats run_and_average(Simulation& sim, double t_end, const std::function<double(const Simulation&)>& sample) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const long steps = static_cast<long>(std::ceil(t_end / sim.dt()));
+  const long average_from = steps - steps / 5;
+  double sum = 0.0;
+  long count = 0;
+  for (long k = 0; k < steps; ++k) {
+    sim.step();
+    if (k >= average_from) {
+      sum += sample(sim);
+      ++count;
+    }
+  }
+  RunStats r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.mean = sum / static_cast<double>(count);
+  r.particles = static_cast<long>(sim.particles().size());
+  r.steps = steps;
+  r.particle_steps_per_s = sim.particle_steps() / r.seconds;
+  r.pairs_per_s = sim.pair_interactions() / r.seconds;
+  return r;
+}
+
+ValidationResult result(std::string name, std::string quantity, double measured, double exact,
+                        const RunStats& st) {
+  ValidationResult r;
+  r.name = std::move(name);
+  r.quantity = std::move(quantity);
+  r.measured = measured;
+  r.exact = exact;
+  r.rel_error = std::abs(measured - exact) / std::abs(exact);
+  r.particles = st.particles;
+  r.steps = st.steps;
+  r.seconds = st.seconds;
+  r.particle_steps_per_s = st.particle_steps_per_s;
+  r.pairs_per_s = st.pairs_per_s;
+  return r;
+}
+
+// Relative L2 error of a velocity component over all particles against its exact value there, reported as
+// rms values so that measured and exact read as velocities; rel_error is ||u - u_exact|| / ||u_exact||.
+// `component(p, i)` returns {measured, exact} for particle i.
+using Component = std::function<std::pair<double, double>(const Particles&, std::size_t)>;
+
+ValidationResult profile_result(std::string name, std::string quantity, const Simulation& sim,
+                                const Component& component, const RunStats& st) {
+  const auto& p = sim.particles();
+  double e2 = 0, u2 = 0, m2 = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto [u, ue] = component(p, i);
+    e2 += (u - ue) * (u - ue);
+    u2 += ue * ue;
+    m2 += u * u;
+  }
+  const double n = static_cast<double>(p.size());
+  auto r = result(std::move(name), std::move(quantity), std::sqrt(m2 / n), std::sqrt(u2 / n), st);
+  r.rel_error = std::sqrt(e2 / u2);
+  return r;
+}
+
+Component channel_profile(std::function<double(double)> exact) {
+  return [exact](const Particles& p, std::size_t i) { return std::pair{p.vx[i], exact(p.y[i])}; };
+}
+
+// A channel between y = 0 and y = W, periodic in x and z.
+Setup channel(const ValidationOptions& opt, double W, geometry::Vec3 top_velocity) {
+  Setup s = base_setup(opt);
+  s.box.lo = {0, 0, 0};
+  s.box.hi = {kThinLayers * kDx, W, kThinLayers * kDx};
+  s.box.periodic = {true, false, true};
+  s.walls = {std::make_shared<PlaneWall>("bottom", geometry::Vec3(0, 0, 0), geometry::Vec3(0, 1, 0)),
+             std::make_shared<PlaneWall>("top", geometry::Vec3(0, W, 0), geometry::Vec3(0, -1, 0), top_velocity)};
+  s.particles = fill_lattice(s.box, kDx, fluid_side_of(s.walls));
+  return s;
+}
+
+std::vector<ValidationResult> poiseuille(const ValidationOptions& opt) {
+  const double W = opt.resolution * kDx;
+  const double f = 8.0 * kNu * kURef / (W * W);  // centre-line velocity u_ref
+  Setup s = channel(opt, W, geometry::Vec3::Zero());
+  s.body_force = {f, 0, 0};
+  Simulation sim(std::move(s));
+  const auto st = run_and_average(sim, opt.viscous_times * W * W / kNu,
+                                  [](const Simulation& m) { return m.mean_velocity().x(); });
+  const auto exact = [&](double y) { return f * y * (W - y) / (2.0 * kNu); };
+  return {result("poiseuille_mean", "mean velocity u_x [m/s]", st.mean, f * W * W / (12.0 * kNu), st),
+          profile_result("poiseuille_profile", "rms u_x over the particles [m/s]", sim, channel_profile(exact), st)};
+}
+
+std::vector<ValidationResult> couette(const ValidationOptions& opt) {
+  const double W = opt.resolution * kDx, U = kURef;
+  Setup s = channel(opt, W, geometry::Vec3(U, 0, 0));
+  const double area = s.box.length().x() * s.box.length().z();
+  Simulation sim(std::move(s));
+  // The moving wall is dragged back by the fluid: shear stress eta U / W.
+  const auto st = run_and_average(sim, opt.viscous_times * W * W / kNu,
+                                  [area](const Simulation& m) { return -m.wall_force(1).x() / area; });
+  const auto exact = [&](double y) { return U * y / W; };
+  return {result("couette_shear", "shear stress on the moving wall [Pa]", st.mean, kEta * U / W, st),
+          profile_result("couette_profile", "rms u_x over the particles [m/s]", sim, channel_profile(exact), st)};
+}
+
+// Two coaxial cylinders about the z axis, gap = resolution dx, R2 = 2 R1, periodic in z.
+Setup annulus_setup(const ValidationOptions& opt, double R1, double R2, double omega) {
+  Setup s = base_setup(opt);
+  const double L = kThinLayers * kDx;
+  s.box.lo = {-R2, -R2, 0};
+  s.box.hi = {R2, R2, L};
+  s.box.periodic = {false, false, true};
+  const geometry::Vec3 o(0, 0, 0), ez(0, 0, 1);
+  s.walls = {std::make_shared<CylinderWall>("inner", o, ez, R1, true, omega),
+             std::make_shared<CylinderWall>("outer", o, ez, R2, false)};
+  s.particles = fill_rings(R1, R2, 0.0, L, kDx);
+  return s;
+}
+
+std::vector<ValidationResult> taylor_couette(const ValidationOptions& opt) {
+  const double gap = opt.resolution * kDx, R1 = gap, R2 = 2.0 * gap;
+  const double omega = kURef / R1;
+  Setup s = annulus_setup(opt, R1, R2, omega);
+  const double L = s.box.length().z();
+  Simulation sim(std::move(s));
+  const auto st = run_and_average(sim, opt.viscous_times * gap * gap / kNu,
+                                  [L](const Simulation& m) { return -m.wall_torque(0) / L; });
+  const double d2 = R2 * R2 - R1 * R1;
+  const double exact = 4.0 * kPi * kEta * omega * R1 * R1 * R2 * R2 / d2;
+  const double A = -omega * R1 * R1 / d2, B = omega * R1 * R1 * R2 * R2 / d2;
+  const Component u_theta = [A, B](const Particles& p, std::size_t i) {
+    const double r = std::hypot(p.x[i], p.y[i]);
+    return std::pair{(p.x[i] * p.vy[i] - p.y[i] * p.vx[i]) / r, A * r + B / r};
+  };
+  return {result("taylor_couette_torque", "torque per length on the inner cylinder [N m/m]", st.mean, exact, st),
+          profile_result("taylor_couette_profile", "rms u_theta over the particles [m/s]", sim, u_theta, st)};
+}
+
+std::vector<ValidationResult> annulus(const ValidationOptions& opt) {
+  const double gap = opt.resolution * kDx, R1 = gap, R2 = 2.0 * gap;
+  // Body force for a peak velocity of about u_ref (the plane-channel value for the gap).
+  const double f = 8.0 * kNu * kURef / (gap * gap);
+  Setup s = annulus_setup(opt, R1, R2, 0.0);
+  s.body_force = {0, 0, f};
+  Simulation sim(std::move(s));
+  const double area = kPi * (R2 * R2 - R1 * R1);
+  const auto st = run_and_average(sim, opt.viscous_times * gap * gap / kNu,
+                                  [area](const Simulation& m) { return m.mean_velocity().z() * area; });
+  const double d2 = R2 * R2 - R1 * R1;
+  const double exact = kPi * f / (8.0 * kNu) * (R2 * R2 * R2 * R2 - R1 * R1 * R1 * R1 - d2 * d2 / std::log(R2 / R1));
+  return {result("annulus_throughput", "volume flow A_free mean(v_z) [m3/s]", st.mean, exact, st)};
+}
+
+}  // namespace
+
+const std::vector<std::string>& validation_cases() {
+  static const std::vector<std::string> names{"poiseuille", "couette", "taylor_couette", "annulus"};
+  return names;
+}
+
+std::vector<ValidationResult> run_validation(const std::string& name, const ValidationOptions& opt) {
+  if (opt.resolution < 8) throw InputError(fmt::format("resolution: expected at least 8 particles across, got {}", opt.resolution));
+  if (!(opt.viscous_times > 0.0)) throw InputError("viscous times: expected a positive number");
+  if (name == "poiseuille") return poiseuille(opt);
+  if (name == "couette") return couette(opt);
+  if (name == "taylor_couette") return taylor_couette(opt);
+  if (name == "annulus") return annulus(opt);
+  throw InputError(fmt::format("validation case: expected one of poiseuille, couette, taylor_couette, annulus; got \"{}\"", name));
+}
+
+}  // namespace tsesim::sph

@@ -1,0 +1,31 @@
+#pragma once
+// The exact-solution cases of DESIGN.md §6, run as quasi-2-D problems (thin periodic z extent) to a
+// steady state. Each result compares one measured quantity with its closed form.
+#include <string>
+#include <vector>
+
+#include "sph/solver/kernel.hpp"
+
+namespace tsesim::sph {
+
+struct ValidationOptions {
+  int resolution = 16;            // particles across the channel or gap
+  double viscous_times = 1.0;     // run length in units of W^2/nu (W the channel width or gap)
+  KernelKind kernel = KernelKind::cubic_spline;
+  double wall_beta_max = 5.0;     // Numerics::wall_beta_max
+};
+
+struct ValidationResult {
+  std::string name;
+  double measured = 0.0, exact = 0.0, rel_error = 0.0;
+  std::string quantity;  // what measured and exact are, with unit
+  long particles = 0, steps = 0;
+  double seconds = 0.0, particle_steps_per_s = 0.0, pairs_per_s = 0.0;
+};
+
+// Case names accepted by run_validation: poiseuille, couette, taylor_couette, annulus.
+const std::vector<std::string>& validation_cases();
+// Runs one case; some cases yield more than one result (poiseuille: mean velocity and profile).
+std::vector<ValidationResult> run_validation(const std::string& name, const ValidationOptions& opt);
+
+}  // namespace tsesim::sph

@@ -1,0 +1,116 @@
+// Checkpoints: the complete state in one binary file, written atomically, so that a resumed run repeats
+// the uninterrupted one bit for bit (same arrays in the same order, same rates at the same time).
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "common/errors.hpp"
+#include "common/output.hpp"
+#include "sph/solver/simulation.hpp"
+
+namespace tsesim::sph {
+
+namespace {
+constexpr char kMagic[8] = {'T', 'S', 'E', 'S', 'P', 'H', 'C', '1'};
+
+template <class T>
+void put(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+template <class T>
+void put_array(std::string& out, const std::vector<T>& a) {
+  out.append(reinterpret_cast<const char*>(a.data()), a.size() * sizeof(T));
+}
+
+class Reader {
+ public:
+  Reader(std::string data, std::string file) : d_(std::move(data)), file_(std::move(file)) {}
+  template <class T>
+  T get() {
+    T v;
+    take(&v, sizeof(T));
+    return v;
+  }
+  template <class T>
+  void get_array(std::vector<T>& a) {
+    take(a.data(), a.size() * sizeof(T));
+  }
+
+ private:
+  void take(void* dst, std::size_t n) {
+    if (pos_ + n > d_.size()) throw InputError(fmt::format("checkpoint {}: truncated file", file_));
+    std::memcpy(dst, d_.data() + pos_, n);
+    pos_ += n;
+  }
+  std::string d_, file_;
+  std::size_t pos_ = 0;
+};
+}  // namespace
+
+std::array<double, 11> Simulation::fingerprint() const {
+  // Settings that change the trajectory; a checkpoint is only valid for the same ones.
+  return {s_.numerics.dx,          s_.fluid.sound_speed,   s_.fluid.viscosity,
+          s_.fluid.density,        s_.fluid.background_pressure, dt_,
+          s_.body_force.x(),       s_.body_force.y(),      s_.body_force.z(),
+          static_cast<double>(s_.walls.size()), static_cast<double>(s_.numerics.kernel)};
+}
+
+void Simulation::save_checkpoint(const std::filesystem::path& path) const {
+  std::string out;
+  out.append(kMagic, sizeof kMagic);
+  put(out, static_cast<std::uint64_t>(p_.size()));
+  for (double v : fingerprint()) put(out, v);
+  put(out, t_);
+  put(out, static_cast<std::int64_t>(step_));
+  put(out, pairs_);
+  put(out, last_kinetic_);
+  put(out, static_cast<std::int64_t>(inside_solid_));
+  for (const auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.rho, &p_.ax, &p_.ay, &p_.az, &p_.drho,
+                        &p_.p})
+    put_array(out, *a);
+  put_array(out, p_.label);
+  for (std::size_t w = 0; w < wall_force_.size(); ++w) {
+    put(out, wall_force_[w].x());
+    put(out, wall_force_[w].y());
+    put(out, wall_force_[w].z());
+    put(out, wall_torque_[w]);
+  }
+  write_file_atomic(path, out);
+}
+
+void Simulation::load_checkpoint(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("checkpoint {}: cannot open", path.string()));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Reader r(ss.str(), path.string());
+  char magic[sizeof kMagic];
+  for (char& ch : magic) ch = r.get<char>();
+  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+    throw InputError(fmt::format("checkpoint {}: not a tsesim SPH checkpoint", path.string()));
+  const auto n = r.get<std::uint64_t>();
+  bool same = true;
+  for (double v : fingerprint()) same = r.get<double>() == v && same;
+  if (n != p_.size() || !same)
+    throw InputError(fmt::format("checkpoint {}: written for a different scene ({} particles, expected {}, or "
+                                 "different fluid/numerics)",
+                                 path.string(), n, p_.size()));
+  t_ = r.get<double>();
+  step_ = r.get<std::int64_t>();
+  pairs_ = r.get<double>();
+  last_kinetic_ = r.get<double>();
+  inside_solid_ = r.get<std::int64_t>();
+  for (auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.rho, &p_.ax, &p_.ay, &p_.az, &p_.drho, &p_.p})
+    r.get_array(*a);
+  r.get_array(p_.label);
+  for (std::size_t w = 0; w < wall_force_.size(); ++w) {
+    const double fx = r.get<double>(), fy = r.get<double>(), fz = r.get<double>();
+    wall_force_[w] = Vec3(fx, fy, fz);
+    wall_torque_[w] = r.get<double>();
+  }
+}
+
+}  // namespace tsesim::sph

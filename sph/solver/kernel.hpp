@@ -1,0 +1,74 @@
+#pragma once
+// SPH kernels in 3-D with support radius 2h, written in q = r/h. W(r) = sigma/h^3 w(q). The pair loop
+// needs grad_a W = (x_a - x_b) * F with F = (1/r) dW/dr = sigma/h^5 f(q), f = w'(q)/q; the same F is the
+// Morris viscous factor (1/r) dW/dr. The kernel is a template parameter of the pair loop, never a per-pair
+// branch.
+#include <string>
+
+namespace tsesim::sph {
+
+enum class KernelKind { cubic_spline, wendland_c2 };
+
+KernelKind kernel_from_name(const std::string& name);
+std::string kernel_name(KernelKind k);
+
+// Thesis Eq. 3.2.
+struct CubicSpline {
+  static constexpr double sigma = 0.31830988618379067;  // 1/pi
+  static double w(double q) {
+    if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return 0.25 * t * t * t;
+    }
+    return 0.0;
+  }
+  static double dw(double q) {
+    if (q < 1.0) return q * (-3.0 + 2.25 * q);
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -0.75 * t * t;
+    }
+    return 0.0;
+  }
+  // w'(q)/q, finite at q = 0 (callers exclude q = 0 anyway).
+  static double f(double q) {
+    if (q < 1.0) return -3.0 + 2.25 * q;
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -0.75 * t * t / q;
+    }
+    return 0.0;
+  }
+};
+
+// Wendland C2 (Wendland 1995; Dehnen & Aly 2012 normalisation), support 2h.
+struct WendlandC2 {
+  static constexpr double sigma = 0.41778172561622774;  // 21/(16 pi)
+  static double w(double q) {
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    const double t2 = t * t;
+    return t2 * t2 * (2.0 * q + 1.0);
+  }
+  static double dw(double q) { return q * f(q); }
+  static double f(double q) {
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    return -5.0 * t * t * t;
+  }
+};
+
+// Calls fn(Kernel{}) with the kernel type for `k`: the one switch outside every hot loop.
+template <class Fn>
+decltype(auto) with_kernel(KernelKind k, Fn&& fn) {
+  switch (k) {
+    case KernelKind::wendland_c2:
+      return fn(WendlandC2{});
+    case KernelKind::cubic_spline:
+    default:
+      return fn(CubicSpline{});
+  }
+}
+
+}  // namespace tsesim::sph

@@ -1,0 +1,163 @@
+// The rate evaluation: continuity (Eq. 3.9), momentum with artificial pressure and Morris viscosity
+// (Eq. 3.11), Tait EoS (Eqs. 3.12-3.13) and the wall terms. Each particle gathers from its neighbours
+// (every pair is visited from both sides), so threads never write to the same particle.
+#include <omp.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "sph/solver/simulation.hpp"
+
+namespace tsesim::sph {
+
+void Simulation::evaluate_rates() {
+  with_kernel(s_.numerics.kernel, [this](auto k) { evaluate_rates_with<decltype(k)>(); });
+}
+
+template <class K>
+void Simulation::evaluate_rates_with() {
+  auto& p = p_;
+  const long n = static_cast<long>(p.size());
+  const Fluid& fl = s_.fluid;
+  const Numerics& nm = s_.numerics;
+  const double B = fl.sound_speed * fl.sound_speed * fl.density / fl.gamma;
+  const double inv_rho0 = 1.0 / fl.density;
+
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (long i = 0; i < n; ++i) {
+    const double r = p.rhot[i] * inv_rho0;
+    p.p[i] = B * (std::pow(r, fl.gamma) - 1.0) + fl.background_pressure;
+  }
+
+  const double h = h_, inv_h = 1.0 / h, support2 = 4.0 * h * h;
+  const double m = mass_;
+  const double fscale = K::sigma / (h * h * h * h * h);
+  const double eta2 = 2.0 * fl.viscosity;
+  const double inv_w_dx = 1.0 / K::w(1.0 / nm.h_over_dx);
+  const double eps_neg = nm.ap_eps_negative, eps_pos = nm.ap_eps_positive;
+  const int ap_n = nm.ap_exponent;
+  const double gx = s_.body_force.x(), gy = s_.body_force.y(), gz = s_.body_force.z();
+  const std::size_t nwall = s_.walls.size();
+  const double r0 = nm.repulsion_r0_over_dx * nm.dx;
+  const double rep_scale = fl.sound_speed * fl.sound_speed / h;
+  const double t = t_;
+  const int cells = grid_.cells();
+  std::fill(wall_scratch_.begin(), wall_scratch_.end(), 0.0);
+  std::array<Vec3, kMaxWalls> spin, axis_point, axis_dir;
+  for (std::size_t w = 0; w < nwall; ++w) {
+    axis_point[w] = s_.walls[w]->axis_point();
+    axis_dir[w] = s_.walls[w]->axis_direction();
+    spin[w] = s_.walls[w]->angular_speed() * axis_dir[w];
+  }
+  double pairs = 0.0;
+  long inside = 0;
+
+#pragma omp parallel reduction(+ : pairs, inside) num_threads(threads_)
+  {
+    double* wacc = wall_scratch_.data() + static_cast<std::size_t>(omp_get_thread_num()) * nwall * 4;
+    NeighbourCell nb[27];
+#pragma omp for schedule(static)
+    for (int c = 0; c < cells; ++c) {
+      const int nn = grid_.neighbours(c, nb);
+      for (int i = grid_.begin(c); i < grid_.end(c); ++i) {
+        const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
+        const double vxi = p.vtx[i], vyi = p.vty[i], vzi = p.vtz[i];
+        const double rhoi = p.rhot[i], pi = p.p[i];
+        const double pri = pi / (rhoi * rhoi);
+        const double ri = pi < 0.0 ? eps_neg * -pri : 0.0;
+        double drho = 0, ax = 0, ay = 0, az = 0;
+        long count = 0;
+        for (int k = 0; k < nn; ++k) {
+          const double ox = xi - nb[k].sx, oy = yi - nb[k].sy, oz = zi - nb[k].sz;
+          const int jend = grid_.end(nb[k].cell);
+          for (int j = grid_.begin(nb[k].cell); j < jend; ++j) {
+            const double dx = ox - p.x[j], dy = oy - p.y[j], dz = oz - p.z[j];
+            const double r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 >= support2 || j == i) continue;
+            ++count;
+            const double q = std::sqrt(r2) * inv_h;
+            const double F = fscale * K::f(q);
+            const double dvx = vxi - p.vtx[j], dvy = vyi - p.vty[j], dvz = vzi - p.vtz[j];
+            drho += m * (dvx * dx + dvy * dy + dvz * dz) * F;
+            const double rhoj = p.rhot[j], pj = p.p[j];
+            const double prj = pj / (rhoj * rhoj);
+            // Artificial pressure (Monaghan 2000): R (W(r)/W(dx))^n against particle clumping.
+            double R;
+            if (pi >= 0.0 && pj >= 0.0) {
+              R = eps_pos * (pri + prj);
+            } else {
+              R = ri + (pj < 0.0 ? eps_neg * -prj : 0.0);
+            }
+            double fab = K::w(q) * inv_w_dx, fn = 1.0;
+            for (int e = 0; e < ap_n; ++e) fn *= fab;
+            const double cp = -m * (pri + prj + R * fn) * F;
+            const double cv = m * eta2 / (rhoi * rhoj) * F;
+            ax += cp * dx + cv * dvx;
+            ay += cp * dy + cv * dvy;
+            az += cp * dz + cv * dvz;
+          }
+        }
+        pairs += static_cast<double>(count);
+
+        // Walls: one sample per particle per wall; a particle near two walls gets both.
+        for (std::size_t w = 0; w < nwall; ++w) {
+          const Vec3 xv(xi, yi, zi);
+          const auto smp = s_.walls[w]->sample(xv, t);
+          const double d = smp.distance;
+          if (d >= 2.0 * h) continue;
+          if (d < 0.0) ++inside;
+          const double gp = table_.pressure(d), gv = table_.viscous(d);
+          const Vec3 dv = Vec3(vxi, vyi, vzi) - smp.velocity;
+          drho -= rhoi * gp * dv.dot(smp.normal);
+          double an = 2.0 * pi / rhoi * gp;
+          if (d < r0) {
+            const double s = (r0 - d) / r0;
+            an += rep_scale * s * s;
+          }
+          const double cvis = eta2 / rhoi * gv;
+          const Vec3 a = an * smp.normal - cvis * dv;
+          ax += a.x();
+          ay += a.y();
+          az += a.z();
+          // The Morris term is the Laplacian form of viscosity: its stress eta grad v moves the fluid right
+          // (the two forms differ by a divergence-free part) but its traction on a turning curved wall is not
+          // the physical one (a Taylor-Couette torque (1 + R1^2/R2^2)/2 of the exact). The wall therefore takes
+          // the traction of the symmetric stress, which is the same half-space sum with the ghost fluid moving
+          // rigidly with the wall (its rotation carried over the distance d). For a fixed or sliding wall the
+          // two are the same and this is Newton's third law.
+          const Vec3 dv_rigid = dv - d * spin[w].cross(smp.normal);
+          const Vec3 f = -m * (an * smp.normal - cvis * dv_rigid);
+          const Vec3 lever = xv - d * smp.normal - axis_point[w];
+          double* acc = wacc + w * 4;
+          acc[0] += f.x();
+          acc[1] += f.y();
+          acc[2] += f.z();
+          acc[3] += lever.cross(f).dot(axis_dir[w]);
+        }
+        p.drho[i] = drho;
+        p.ax[i] = ax + gx;
+        p.ay[i] = ay + gy;
+        p.az[i] = az + gz;
+      }
+    }
+  }
+  pairs_ += pairs;
+  inside_solid_ = inside;
+  const int threads = static_cast<int>(wall_scratch_.size() / std::max<std::size_t>(1, nwall * 4));
+  for (std::size_t w = 0; w < nwall; ++w) {
+    Vec3 f = Vec3::Zero();
+    double tq = 0.0;
+    for (int th = 0; th < threads; ++th) {
+      const double* acc = wall_scratch_.data() + (static_cast<std::size_t>(th) * nwall + w) * 4;
+      f += Vec3(acc[0], acc[1], acc[2]);
+      tq += acc[3];
+    }
+    wall_force_[w] = f;
+    wall_torque_[w] = tq;
+  }
+}
+
+}  // namespace tsesim::sph

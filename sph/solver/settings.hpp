@@ -1,0 +1,38 @@
+#pragma once
+// What a simulation is made of: the fluid, the numerics and the stability limits. All SI.
+#include "sph/solver/kernel.hpp"
+
+namespace tsesim::sph {
+
+struct Fluid {
+  double density = 1000.0;            // reference density rho0 [kg/m3]
+  double viscosity = 0.1;             // dynamic viscosity eta [Pa s]
+  double sound_speed = 20.0;          // c [m/s], Eq. 3.13
+  double gamma = 7.0;                 // Tait exponent, Eq. 3.12
+  double background_pressure = 0.0;   // p_bg [Pa], Eq. 3.12
+};
+
+struct Numerics {
+  KernelKind kernel = KernelKind::cubic_spline;
+  double dx = 1.5e-4;          // particle spacing [m]
+  double h_over_dx = 1.2;      // smoothing length h = h_over_dx * dx
+  double dt_factor = 1.0;      // multiplies the smallest limit of Eqs. 3.23-3.25
+  double fixed_dt = 0.0;       // [s]; > 0 replaces the limits (it must still satisfy them)
+  // Monaghan (2000) artificial pressure R (F_ab)^n: eps for negative and for positive pressures.
+  double ap_eps_negative = 0.2;
+  double ap_eps_positive = 0.01;
+  int ap_exponent = 4;
+  // Cap of the no-slip ghost velocity ratio (wall_table.hpp); Morris et al. used 1.5.
+  double wall_beta_max = 1.5;
+  // Repulsion acts below r0 = this * dx from a wall.
+  double repulsion_r0_over_dx = 0.25;
+};
+
+struct GuardLimits {
+  double max_density_deviation = 0.1;  // max |rho/rho0 - 1|
+  double max_mach = 0.5;               // max |v| / c
+  double max_kinetic_growth = 100.0;   // kinetic energy ratio between two checks
+  int check_interval = 10;             // steps
+};
+
+}  // namespace tsesim::sph

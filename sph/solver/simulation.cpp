@@ -1,0 +1,153 @@
+#include "sph/solver/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "common/errors.hpp"
+
+namespace tsesim::sph {
+
+double TimeStepLimits::smallest() const { return std::min({cfl, viscous, body_force}); }
+
+TimeStepLimits time_step_limits(const Fluid& f, const Numerics& n, const Vec3& body_force) {
+  const double h = n.h_over_dx * n.dx;
+  const double fmax = body_force.norm();
+  return {0.25 * h / f.sound_speed, 0.125 * f.density * h * h / f.viscosity,
+          fmax > 0.0 ? 0.25 * std::sqrt(h / fmax) : std::numeric_limits<double>::infinity()};
+}
+
+namespace {
+
+void validate(const Setup& s) {
+  const auto positive = [](double v, const char* what) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw InputError(fmt::format("{}: expected a positive number, got {}", what, v));
+  };
+  positive(s.fluid.density, "fluid density");
+  positive(s.fluid.viscosity, "fluid viscosity");
+  positive(s.fluid.sound_speed, "sound speed");
+  positive(s.fluid.gamma, "Tait exponent gamma");
+  positive(s.numerics.dx, "particle spacing dx");
+  positive(s.numerics.h_over_dx, "h/dx");
+  positive(s.numerics.dt_factor, "time step factor");
+  positive(s.numerics.wall_beta_max, "wall_beta_max");
+  if (s.numerics.dt_factor > 1.0)
+    throw InputError(fmt::format("time step factor: expected at most 1 (Eqs. 3.23-3.25 are limits), got {}",
+                                 s.numerics.dt_factor));
+  if (s.walls.size() > kMaxWalls)
+    throw InputError(fmt::format("walls: expected at most {}, got {}", kMaxWalls, s.walls.size()));
+  if (s.particles.size() == 0) throw InputError("the fluid domain holds no particles");
+  const double support = 2.0 * s.numerics.h_over_dx * s.numerics.dx;
+  for (const auto& w : s.walls)
+    if (w->accurate_within() < support)
+      throw InputError(fmt::format("wall {}: its distance is exact only within {:.4g} m, the kernel needs {:.4g} m",
+                                   w->name(), w->accurate_within(), support));
+}
+
+}  // namespace
+
+Simulation::Simulation(Setup setup)
+    : s_(std::move(setup)),
+      p_(s_.particles),
+      grid_(s_.box, 2.0 * s_.numerics.h_over_dx * s_.numerics.dx),
+      table_(s_.numerics.kernel, s_.numerics.h_over_dx * s_.numerics.dx, s_.numerics.wall_beta_max),
+      h_(s_.numerics.h_over_dx * s_.numerics.dx),
+      mass_(s_.fluid.density * std::pow(s_.numerics.dx, 3)) {
+  validate(s_);
+  const auto limits = time_step_limits(s_.fluid, s_.numerics, s_.body_force);
+  if (s_.numerics.fixed_dt > 0.0) {
+    if (s_.numerics.fixed_dt > limits.smallest())
+      throw InputError(fmt::format("fixed time step {:.4g} s exceeds the limit {:.4g} s of Eqs. 3.23-3.25",
+                                   s_.numerics.fixed_dt, limits.smallest()));
+    dt_ = s_.numerics.fixed_dt;
+  } else {
+    dt_ = s_.numerics.dt_factor * limits.smallest();
+  }
+  const std::size_t n = p_.size();
+  // Only positions and labels are required of the caller; fill in what a fresh start implies.
+  for (auto* a : {&p_.vx, &p_.vy, &p_.vz}) a->resize(n, 0.0);
+  p_.rho.resize(n, s_.fluid.density);
+  for (auto* a : {&p_.vtx, &p_.vty, &p_.vtz, &p_.rhot, &p_.ax, &p_.ay, &p_.az, &p_.drho, &p_.p}) a->resize(n, 0.0);
+  p_.label.resize(n, 0);
+  wall_force_.assign(s_.walls.size(), Vec3::Zero());
+  wall_torque_.assign(s_.walls.size(), 0.0);
+  threads_ = static_cast<int>(std::clamp<std::size_t>(n / kParticlesPerThread, 1, omp_get_max_threads()));
+  wall_scratch_.assign(static_cast<std::size_t>(threads_) * s_.walls.size() * 4, 0.0);
+
+  p_.vtx = p_.vx;
+  p_.vty = p_.vy;
+  p_.vtz = p_.vz;
+  p_.rhot = p_.rho;
+  grid_.sort(p_);
+  evaluate_rates();
+  last_kinetic_ = kinetic_energy();
+}
+
+void Simulation::step() {
+  const double dt = dt_, half = 0.5 * dt;
+  const long n = static_cast<long>(p_.size());
+  auto& p = p_;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (long i = 0; i < n; ++i) {
+    // Eqs. 3.14-3.17: half-step velocity and density, new position, predicted full-step velocity.
+    p.vtx[i] = p.vx[i] + dt * p.ax[i];
+    p.vty[i] = p.vy[i] + dt * p.ay[i];
+    p.vtz[i] = p.vz[i] + dt * p.az[i];
+    p.rhot[i] = p.rho[i] + dt * p.drho[i];
+    p.vx[i] += half * p.ax[i];
+    p.vy[i] += half * p.ay[i];
+    p.vz[i] += half * p.az[i];
+    p.rho[i] += half * p.drho[i];
+    p.x[i] += dt * p.vx[i];
+    p.y[i] += dt * p.vy[i];
+    p.z[i] += dt * p.vz[i];
+  }
+  t_ += dt;
+  grid_.sort(p_);
+  evaluate_rates();  // Eqs. 3.18-3.20 at t + dt
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (long i = 0; i < n; ++i) {
+    // Eqs. 3.21-3.22.
+    p.vx[i] += half * p.ax[i];
+    p.vy[i] += half * p.ay[i];
+    p.vz[i] += half * p.az[i];
+    p.rho[i] += half * p.drho[i];
+  }
+  ++step_;
+  if (step_ % std::max(1, s_.guard.check_interval) == 0 || inside_solid_ > 0) check_stability();
+}
+
+Vec3 Simulation::mean_velocity() const {
+  double sx = 0, sy = 0, sz = 0;
+  const long n = static_cast<long>(p_.size());
+#pragma omp parallel for reduction(+ : sx, sy, sz) schedule(static) num_threads(threads_)
+  for (long i = 0; i < n; ++i) {
+    sx += p_.vx[i];
+    sy += p_.vy[i];
+    sz += p_.vz[i];
+  }
+  return Vec3(sx, sy, sz) / static_cast<double>(n);
+}
+
+double Simulation::kinetic_energy() const {
+  double e = 0;
+  const long n = static_cast<long>(p_.size());
+#pragma omp parallel for reduction(+ : e) schedule(static) num_threads(threads_)
+  for (long i = 0; i < n; ++i) e += p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
+  return 0.5 * mass_ * e;
+}
+
+double Simulation::max_density_deviation() const {
+  double m = 0;
+  const long n = static_cast<long>(p_.size());
+  const double inv = 1.0 / s_.fluid.density;
+#pragma omp parallel for reduction(max : m) schedule(static) num_threads(threads_)
+  for (long i = 0; i < n; ++i) m = std::max(m, std::abs(p_.rho[i] * inv - 1.0));
+  return m;
+}
+
+}  // namespace tsesim::sph

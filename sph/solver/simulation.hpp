@@ -1,0 +1,101 @@
+#pragma once
+// Weakly compressible SPH (thesis Ch. 3) with the half-space wall model (DESIGN.md §5). A Simulation owns
+// the particles and advances them with the modified velocity Verlet scheme (Eqs. 3.14-3.22); observers read
+// what the last rate evaluation left behind, so querying them costs nothing extra.
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sph/geometry/wall.hpp"
+#include "sph/solver/box.hpp"
+#include "sph/solver/cell_grid.hpp"
+#include "sph/solver/particles.hpp"
+#include "sph/solver/settings.hpp"
+#include "sph/solver/wall_table.hpp"
+
+namespace tsesim::sph {
+
+using Vec3 = Eigen::Vector3d;
+
+// Walls per scene; the per-wall constants of the rate evaluation live on the stack.
+inline constexpr std::size_t kMaxWalls = 16;
+
+// Below this many particles per thread the fork/join of a step costs more than the work it shares
+// (measured: 1,000 particles ran 9x slower on 2 busy cores than on one).
+inline constexpr std::size_t kParticlesPerThread = 4000;
+
+struct Setup {
+  Box box;
+  geometry::WallSet walls;
+  Fluid fluid;
+  Numerics numerics;
+  GuardLimits guard;
+  Vec3 body_force = Vec3::Zero();  // [m/s2]
+  // Initial positions (and labels); velocities start at zero unless set, density at rho0.
+  Particles particles;
+};
+
+// The limits of Eqs. 3.23-3.25 for these settings [s].
+struct TimeStepLimits {
+  double cfl, viscous, body_force;
+  double smallest() const;
+};
+TimeStepLimits time_step_limits(const Fluid& f, const Numerics& n, const Vec3& body_force);
+
+class Simulation {
+ public:
+  explicit Simulation(Setup setup);
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  void step();
+  double time() const { return t_; }
+  long steps() const { return step_; }
+  double dt() const { return dt_; }
+  double h() const { return h_; }
+  double mass() const { return mass_; }
+  const Setup& setup() const { return s_; }
+  const Particles& particles() const { return p_; }
+
+  // Force [N] and torque about the wall's axis [N m] that the fluid exerts on wall k, at time().
+  const Vec3& wall_force(std::size_t k) const { return wall_force_[k]; }
+  double wall_torque(std::size_t k) const { return wall_torque_[k]; }
+  Vec3 mean_velocity() const;
+  double kinetic_energy() const;
+  double max_density_deviation() const;
+
+  // Work counters since construction (or since the checkpoint that was resumed).
+  double pair_interactions() const { return pairs_; }
+  double particle_steps() const { return static_cast<double>(step_) * static_cast<double>(p_.size()); }
+
+  // Binary checkpoint of the complete state; load() requires the same setup (particle count, numerics).
+  void save_checkpoint(const std::filesystem::path& path) const;
+  void load_checkpoint(const std::filesystem::path& path);
+
+ private:
+  void evaluate_rates();
+  template <class K>
+  void evaluate_rates_with();
+  void check_stability();
+  std::array<double, 11> fingerprint() const;
+
+  Setup s_;
+  Particles& p_;
+  CellGrid grid_;
+  WallTable table_;
+  double h_, mass_, dt_, t_ = 0.0;
+  long step_ = 0;
+  int threads_ = 1;
+  double pairs_ = 0.0;
+  double last_kinetic_ = 0.0;
+  long inside_solid_ = 0;
+  std::vector<Vec3> wall_force_;
+  std::vector<double> wall_torque_;
+  std::vector<double> wall_scratch_;  // per-thread force and torque sums
+};
+
+}  // namespace tsesim::sph
