@@ -31,7 +31,7 @@ struct Characteristic {
   Estimate A1, A2, B1, B2;  // when !neutral
   Estimate A0, B0;          // when neutral
   double r2_pressure = 0.0;
-  double r2_power = 0.0;    // for a neutral element there is no slope to explain: NaN
+  double r2_power = 0.0;  // for a neutral element there is no slope to explain: NaN
   std::size_t points = 0;
 };
 

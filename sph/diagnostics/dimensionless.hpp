@@ -15,10 +15,10 @@ struct Scales {
   double length_m;   // L, the element (cell) length
 };
 
-double throughput_star(double vdot_m3_s, const Scales& s);   // V* = Vdot / (n D^3)
-double pressure_star(double dp_Pa, const Scales& s);         // Δp* = Δp D / (η n L)
-double power_star(double power_W, const Scales& s);          // P* = P / (η n^2 L D^2)
-double pumping_power_star(double v_star, double dp_star);    // P*_pump = V* Δp* (Eq. 2.9)
+double throughput_star(double vdot_m3_s, const Scales& s);  // V* = Vdot / (n D^3)
+double pressure_star(double dp_Pa, const Scales& s);        // Δp* = Δp D / (η n L)
+double power_star(double power_W, const Scales& s);         // P* = P / (η n^2 L D^2)
+double pumping_power_star(double v_star, double dp_star);   // P*_pump = V* Δp* (Eq. 2.9)
 // η_e = P*_pump / P* (Eq. 2.13); P* must be non-zero.
 double pumping_efficiency(double v_star, double dp_star, double p_star);
 

@@ -64,11 +64,11 @@ struct BoxCensus {
 };
 
 struct Segregation {
-  double S = 0.0;                       // pooled over species; NaN when no species varies
-  std::vector<double> S_species;        // NaN for a species absent from every accepted box
+  double S = 0.0;                 // pooled over species; NaN when no species varies
+  std::vector<double> S_species;  // NaN for a species absent from every accepted box
   std::vector<double> mean_concentration;
-  double S_random = 0.0;                // expected S of a random mixture with the same boxes
-  double mean_count = 0.0;              // particles per accepted box
+  double S_random = 0.0;    // expected S of a random mixture with the same boxes
+  double mean_count = 0.0;  // particles per accepted box
   BoxCensus boxes;
 };
 

@@ -8,12 +8,8 @@ namespace tsesim::diag {
 namespace {
 
 nlohmann::json series_json(const SeriesAnalysis& a) {
-  return {{"startup_time_s", a.startup.time},
-          {"settled", a.startup.settled},
-          {"average_from_s", a.average.t_begin},
-          {"average_to_s", a.average.t_end},
-          {"periods", a.average.periods},
-          {"converged", a.converged}};
+  return {{"startup_time_s", a.startup.time}, {"settled", a.startup.settled}, {"average_from_s", a.average.t_begin},
+          {"average_to_s", a.average.t_end},  {"periods", a.average.periods}, {"converged", a.converged}};
 }
 
 }  // namespace
@@ -55,8 +51,8 @@ nlohmann::json segregation_json(const Segregation& s, const BoxRule& rule, doubl
 nlohmann::json decay_fit_json(const DecayFit& f) {
   nlohmann::json segments = nlohmann::json::array();
   for (const auto& s : f.segments)
-    segments.push_back({{"first", s.first}, {"last", s.last}, {"k", s.k}, {"k_stderr", s.k_stderr},
-                        {"S0", s.S0}, {"r2", s.r2}});
+    segments.push_back(
+        {{"first", s.first}, {"last", s.last}, {"k", s.k}, {"k_stderr", s.k_stderr}, {"S0", s.S0}, {"r2", s.r2}});
   return {{"k1", f.k1()},
           {"k2", f.k2()},
           {"k3", f.k3()},

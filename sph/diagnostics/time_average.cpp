@@ -12,8 +12,7 @@ namespace tsesim::diag {
 namespace {
 
 void check_series(std::span<const double> t, std::span<const double> y) {
-  if (t.size() != y.size())
-    throw InputError(fmt::format("time series: {} times but {} values", t.size(), y.size()));
+  if (t.size() != y.size()) throw InputError(fmt::format("time series: {} times but {} values", t.size(), y.size()));
   for (std::size_t i = 1; i < t.size(); ++i)
     if (!(t[i] > t[i - 1])) throw InputError(fmt::format("time series: times must increase (sample {})", i));
 }
@@ -107,8 +106,8 @@ bool converged(const PeriodAverage& a, const Tolerance& tol) {
   return a.stderr_mean <= std::max(tol.relative * std::abs(a.mean), tol.absolute);
 }
 
-SeriesAnalysis analyse_series(std::span<const double> t, std::span<const double> y, double period,
-                              const Tolerance& tol, std::size_t batch) {
+SeriesAnalysis analyse_series(std::span<const double> t, std::span<const double> y, double period, const Tolerance& tol,
+                              std::size_t batch) {
   SeriesAnalysis r;
   r.startup = detect_startup(t, y, batch);
   r.average = average_whole_periods(t, y, r.startup.time, period);

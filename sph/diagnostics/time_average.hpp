@@ -58,7 +58,7 @@ struct SeriesAnalysis {
 };
 
 // Start-up detection, then the whole-period average, then the convergence test: what a run checks once a period.
-SeriesAnalysis analyse_series(std::span<const double> t, std::span<const double> y, double period,
-                              const Tolerance& tol, std::size_t batch = 5);
+SeriesAnalysis analyse_series(std::span<const double> t, std::span<const double> y, double period, const Tolerance& tol,
+                              std::size_t batch = 5);
 
 }  // namespace tsesim::diag

@@ -15,9 +15,12 @@ TracerKind parse_tracer_kind(const std::string& name) {
 
 std::string tracer_name(TracerKind kind) {
   switch (kind) {
-    case TracerKind::axial: return "axial";
-    case TracerKind::cross: return "cross";
-    case TracerKind::quarter: return "quarter";
+    case TracerKind::axial:
+      return "axial";
+    case TracerKind::cross:
+      return "cross";
+    case TracerKind::quarter:
+      return "quarter";
   }
   return {};
 }
@@ -36,9 +39,15 @@ std::vector<std::uint8_t> tracer_labels(TracerKind kind, std::span<const double>
     const auto upper = static_cast<std::uint8_t>(z[i] >= z_mid);
     const auto right = static_cast<std::uint8_t>(x[i] >= x_mid);
     switch (kind) {
-      case TracerKind::axial: label[i] = upper; break;
-      case TracerKind::cross: label[i] = right; break;
-      case TracerKind::quarter: label[i] = static_cast<std::uint8_t>(2 * upper + right); break;
+      case TracerKind::axial:
+        label[i] = upper;
+        break;
+      case TracerKind::cross:
+        label[i] = right;
+        break;
+      case TracerKind::quarter:
+        label[i] = static_cast<std::uint8_t>(2 * upper + right);
+        break;
     }
   }
   return label;

@@ -152,8 +152,7 @@ TEST(CalibLinearFit, RejectsBadInput) {
   const std::vector<double> x{1, 1, 1}, y{1, 2, 3};
   EXPECT_THROW(fit_line(x, y), tsesim::InputError);
   EXPECT_THROW(fit_line(std::vector<double>{1, 2}, y), tsesim::InputError);
-  EXPECT_THROW(fit_line(kX, std::vector<double>(6, 1.0), std::vector<double>{1, 1, 1, 0, 1, 1}),
-               tsesim::InputError);
+  EXPECT_THROW(fit_line(kX, std::vector<double>(6, 1.0), std::vector<double>{1, 1, 1, 0, 1, 1}), tsesim::InputError);
   EXPECT_THROW(fit_through_origin(std::vector<double>{0, 0}, std::vector<double>{1, 2}), tsesim::InputError);
   EXPECT_THROW(fit_constant(std::vector<double>{}), tsesim::InputError);
 }

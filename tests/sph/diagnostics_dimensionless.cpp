@@ -76,8 +76,9 @@ TEST(DiagnosticsDimensionless, TorqueOfARigidRotationForceField) {
         r.push_back(pos);
         expected += c * perp.squaredNorm();
       }
-  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()) *
-                             Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      (Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()) * Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   for (const Eigen::Matrix3d& Q : {Eigen::Matrix3d(Eigen::Matrix3d::Identity()), R}) {
     std::vector<double> x, y, z, fx, fy, fz;
     for (std::size_t i = 0; i < r.size(); ++i) {

@@ -19,8 +19,8 @@ struct Series {
 };
 
 // mean + start-up transient a e^{-t/τ} + a periodic ripple of period T + white noise.
-Series synthetic(double mean, double a, double tau, double ripple, double T, double noise, int per_period,
-                 int periods, unsigned seed) {
+Series synthetic(double mean, double a, double tau, double ripple, double T, double noise, int per_period, int periods,
+                 unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0.0, noise);
   Series s;
