@@ -38,6 +38,15 @@ void Simulation::check_stability() {
   }
   e *= 0.5 * mass_;
 
+  if (inside_solid_ > 0) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (const auto& w : s_.walls)
+        if (w->sample(Vec3(p.x[i], p.y[i], p.z[i]), t_).distance < 0.0)
+          throw UnstableRunError(fmt::format(
+              "{} particle(s) inside the solid of wall {}, first the {} {}; the wall repulsion could not stop "
+              "them: try dt <= {:.4g} s or a larger c",
+              inside_solid_, w->name(), where(p, i), when, 0.5 * dt_));
+  }
   const double dmax = s_.guard.max_density_deviation;
   if (dev > dmax) {
     // Density variations scale as 1/c^2 (Eqs. 3.6-3.8).
@@ -54,15 +63,6 @@ void Simulation::check_stability() {
         "i.e. c >= {:.4g} m/s (Eq. 3.6), with dt <= {:.4g} s",
         vmax, s_.guard.max_mach, s_.guard.max_mach * c, where(p, fastest), when, 10.0 * vmax,
         0.25 * h_ / (10.0 * vmax)));
-  if (inside_solid_ > 0) {
-    for (std::size_t i = 0; i < n; ++i)
-      for (const auto& w : s_.walls)
-        if (w->sample(Vec3(p.x[i], p.y[i], p.z[i]), t_).distance < 0.0)
-          throw UnstableRunError(fmt::format(
-              "{} particle(s) inside the solid of wall {}, first the {} {}; the wall repulsion could not stop "
-              "them: try dt <= {:.4g} s or a larger c",
-              inside_solid_, w->name(), where(p, i), when, 0.5 * dt_));
-  }
   // A start from rest grows its energy from zero, so growth only counts above a floor far below any flow of
   // interest (Mach 1e-3).
   const double floor = 0.5 * mass_ * static_cast<double>(n) * 1e-6 * c * c;

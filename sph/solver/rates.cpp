@@ -114,7 +114,9 @@ void Simulation::evaluate_rates_with() {
           drho -= rhoi * gp * dv.dot(smp.normal);
           double an = 2.0 * pi / rhoi * gp;
           if (d < r0) {
-            const double s = (r0 - d) / r0;
+            // Bounded: a particle already inside the solid gets the full push, not an explosive one, and
+            // the stability guard reports it.
+            const double s = std::min(1.0, (r0 - d) / r0);
             an += rep_scale * s * s;
           }
           const double cvis = eta2 / rhoi * gv;

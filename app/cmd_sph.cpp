@@ -1,0 +1,64 @@
+// tsesim sph SCENE.json: one SPH run of a scene file.
+#include <csignal>
+
+#include <spdlog/spdlog.h>
+
+#include "app/command.hpp"
+#include "common/config.hpp"
+#include "common/errors.hpp"
+#include "common/output.hpp"
+#include "sph/scene/scene_run.hpp"
+
+namespace tsesim::app {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+// Exit code of a run stopped by a signal or --stop-at-step, with its checkpoint written.
+constexpr int kExitInterrupted = 130;
+
+class SphCommand : public Command {
+ public:
+  void configure(CLI::App& sub) override {
+    sub.add_option("scene", scene_, "Scene file (path, or name in configs/scenes)")->required();
+    sub.add_option("-o,--output", out_, "Run folder (default out/sph-<scene>)");
+    sub.add_flag("--resume", resume_, "Continue from the run folder's checkpoint.bin");
+    sub.add_flag("--vtk", vtk_, "Write ParaView particle files (.vtp series and .pvd) even if the scene does not ask");
+    sub.add_option("--stop-at-step", stop_at_, "Write a checkpoint and stop at this step [steps]")
+        ->check(CLI::NonNegativeNumber);
+  }
+
+  int run(const Context& ctx) override {
+    const auto path = config::resolve(scene_, "scenes");
+    auto scene = sph::load_scene(path);
+    if (vtk_) scene.output.vtk = true;
+    sph::Simulation sim(scene.setup);  // validates the set-up before anything is written
+    const auto dir = out_.empty() ? default_output_dir("sph", path.stem().string()) : std::filesystem::path(out_);
+    if (resume_ && !std::filesystem::exists(dir / sph::kCheckpointFile))
+      throw InputError("--resume: no " + (dir / sph::kCheckpointFile).string() + " to resume from");
+
+    RunFolder folder(dir, "sph", ctx.command_line);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    sph::RunControl control{&g_stop, stop_at_, resume_};
+    const auto outcome = sph::run_scene(scene, sim, folder, control);
+    if (!outcome.completed) {
+      spdlog::warn("stopped at t = {:.6g} s; checkpoint in {}; continue with --resume -o {}", sim.time(),
+                   (dir / sph::kCheckpointFile).string(), dir.string());
+      return kExitInterrupted;
+    }
+    folder.finish(scene.resolved, outcome.results);
+    spdlog::info("wrote {}", dir.string());
+    return 0;
+  }
+
+ private:
+  std::string scene_, out_;
+  bool resume_ = false, vtk_ = false;
+  long stop_at_ = -1;
+};
+
+}  // namespace
+TSESIM_REGISTER_COMMAND(SphCommand, "sph", 20, "SPH run of a scene file (walls, fluid, numerics, outputs)");
+}  // namespace tsesim::app

@@ -1,0 +1,132 @@
+#include "sph/scene/scene_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "common/errors.hpp"
+#include "common/progress.hpp"
+#include "sph/scene/particle_output.hpp"
+
+namespace tsesim::sph {
+
+namespace {
+
+long every(double interval, double dt) { return std::max(1L, std::lround(interval / dt)); }
+
+std::string header(const Setup& s) {
+  std::string h = "t_s,step,mean_vx_m_s,mean_vy_m_s,mean_vz_m_s,max_density_deviation,kinetic_energy_J";
+  for (const auto& w : s.walls)
+    h += fmt::format(",{0}_Fx_N,{0}_Fy_N,{0}_Fz_N,{0}_torque_Nm", w->name());
+  return h + "\n";
+}
+
+std::string row(const Simulation& sim) {
+  const Vec3 v = sim.mean_velocity();
+  std::string r = fmt::format("{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}", sim.time(), sim.steps(), v.x(),
+                              v.y(), v.z(), sim.max_density_deviation(), sim.kinetic_energy());
+  for (std::size_t w = 0; w < sim.setup().walls.size(); ++w) {
+    const Vec3& f = sim.wall_force(w);
+    r += fmt::format(",{:.17g},{:.17g},{:.17g},{:.17g}", f.x(), f.y(), f.z(), sim.wall_torque(w));
+  }
+  return r + "\n";
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw InputError(fmt::format("--resume: cannot read {}", p.string()));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder& folder, const RunControl& control) {
+  const long total = static_cast<long>(std::ceil(scene.duration / sim.dt() - 1e-9));
+  const long k_out = every(scene.output.interval, sim.dt());
+  const long k_vtk = every(scene.output.vtk_interval, sim.dt());
+  const long k_ck = scene.output.checkpoint_interval > 0 ? every(scene.output.checkpoint_interval, sim.dt()) : 0;
+
+  std::string series;
+  if (control.resume) {
+    sim.load_checkpoint(folder.path(kCheckpointFile));
+    series = read_text(folder.path(kTimeSeriesFile));
+    spdlog::info("resumed at t = {:.6g} s (step {} of {})", sim.time(), sim.steps(), total);
+  } else {
+    series = header(scene.setup) + row(sim);
+  }
+  const double pairs0 = sim.pair_interactions();
+  const long steps0 = sim.steps();
+  const std::size_t n = sim.particles().size();
+
+  const auto write_vtk = [&] {
+    const std::string name = fmt::format("particles_{:06d}.vtp", sim.steps() / k_vtk);
+    folder.write_text(name, vtp_text(sim.particles()));
+  };
+  const auto checkpoint = [&] {
+    sim.save_checkpoint(folder.path(kCheckpointFile));
+    folder.write_text(kTimeSeriesFile, series);
+  };
+  if (scene.output.vtk && !control.resume) write_vtk();
+
+  spdlog::info("{} particles, dt = {:.4g} s, {} steps to t = {:.6g} s", n, sim.dt(), total, scene.duration);
+  Progress progress("sph", static_cast<double>(total), "steps");
+  const auto t0 = std::chrono::steady_clock::now();
+  RunOutcome outcome;
+  outcome.completed = true;
+  while (sim.steps() < total) {
+    if ((control.stop && control.stop->load()) || sim.steps() == control.stop_at_step) {
+      checkpoint();
+      outcome.completed = false;
+      break;
+    }
+    sim.step();
+    const long s = sim.steps();
+    if (s % k_out == 0 || s == total) series += row(sim);
+    if (scene.output.vtk && s % k_vtk == 0) write_vtk();
+    if (k_ck > 0 && s % k_ck == 0 && s < total) checkpoint();
+    progress.update(static_cast<double>(s));
+  }
+  progress.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double steps_done = static_cast<double>(sim.steps() - steps0);
+  const double psteps = seconds > 0 ? steps_done * static_cast<double>(n) / seconds : 0.0;
+  const double pairs = seconds > 0 ? (sim.pair_interactions() - pairs0) / seconds : 0.0;
+  spdlog::info("{:.3e} particle-steps/s, {:.3e} pair interactions/s", psteps, pairs);
+
+  folder.write_text(kTimeSeriesFile, series);
+  if (scene.output.vtk) {
+    std::vector<std::string> files;
+    std::vector<double> times;
+    for (long s = 0; s <= sim.steps(); s += k_vtk) {
+      files.push_back(fmt::format("particles_{:06d}.vtp", s / k_vtk));
+      times.push_back(static_cast<double>(s) * sim.dt());
+    }
+    folder.write_text("particles.pvd", pvd_text(files, times));
+  }
+  const Vec3 v = sim.mean_velocity();
+  outcome.results = {{"completed", outcome.completed},
+                     {"particles", n},
+                     {"steps", sim.steps()},
+                     {"t_end_s", sim.time()},
+                     {"dt_s", sim.dt()},
+                     {"mean_velocity_m_s", {v.x(), v.y(), v.z()}},
+                     {"max_density_deviation", sim.max_density_deviation()},
+                     {"wall_seconds", seconds},
+                     {"particle_steps_per_s", psteps},
+                     {"pair_interactions_per_s", pairs}};
+  nlohmann::json walls = nlohmann::json::array();
+  for (std::size_t w = 0; w < scene.setup.walls.size(); ++w) {
+    const Vec3& f = sim.wall_force(w);
+    walls.push_back({{"name", scene.setup.walls[w]->name()}, {"force_N", {f.x(), f.y(), f.z()}}, {"torque_Nm", sim.wall_torque(w)}});
+  }
+  outcome.results["walls"] = walls;
+  return outcome;
+}
+
+}  // namespace tsesim::sph

@@ -1,0 +1,30 @@
+#pragma once
+// Runs a scene into a run folder: time series CSV, optional ParaView files, checkpoints, and the work
+// rates (particle-steps and pair interactions per second) in the results.
+#include <atomic>
+
+#include <nlohmann/json.hpp>
+
+#include "common/output.hpp"
+#include "sph/scene/scene.hpp"
+
+namespace tsesim::sph {
+
+struct RunControl {
+  const std::atomic<bool>* stop = nullptr;  // set by a signal handler: checkpoint and return
+  long stop_at_step = -1;                   // the same, at a given step (tests, batch queues)
+  bool resume = false;                      // continue from the folder's checkpoint.bin
+};
+
+struct RunOutcome {
+  bool completed = false;  // false: stopped early, checkpoint written
+  nlohmann::json results;
+};
+
+inline constexpr const char* kCheckpointFile = "checkpoint.bin";
+inline constexpr const char* kTimeSeriesFile = "timeseries.csv";
+
+// `sim` must have been built from scene.setup. Throws UnstableRunError from the stability guard.
+RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder& folder, const RunControl& control);
+
+}  // namespace tsesim::sph

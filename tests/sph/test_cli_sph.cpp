@@ -1,0 +1,78 @@
+// tsesim sph and tsesim validate as a user runs them: exit codes, files, resume.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& args, const fs::path& out = {}) {
+  std::string cmd = std::string(TSESIM_BINARY) + " -q " + args;
+  if (!out.empty()) cmd += " > " + out.string();
+  cmd += " 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  return WEXITSTATUS(status);
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const std::string kScene = std::string(TSESIM_SOURCE_DIR) + "/configs/scenes/poiseuille_channel.json";
+
+TEST(CliSph, ResumeEndsWithTheUninterruptedResult) {
+  const fs::path base = fs::temp_directory_path() / "tsesim_cli_sph";
+  fs::remove_all(base);
+  ASSERT_EQ(run("sph " + kScene + " -o " + (base / "whole").string()), 0);
+  ASSERT_EQ(run("sph " + kScene + " -o " + (base / "parts").string() + " --stop-at-step 500"), 130);
+  EXPECT_TRUE(fs::exists(base / "parts" / "checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(base / "parts" / "run.json"));
+  ASSERT_EQ(run("sph " + kScene + " -o " + (base / "parts").string() + " --resume"), 0);
+  const std::string whole = read(base / "whole" / "timeseries.csv");
+  EXPECT_GT(whole.size(), 1000u);
+  EXPECT_EQ(whole, read(base / "parts" / "timeseries.csv"));
+  const auto manifest = nlohmann::json::parse(read(base / "whole" / "run.json"));
+  EXPECT_GT(manifest["results"]["particle_steps_per_s"].get<double>(), 0.0);
+  EXPECT_GT(manifest["results"]["pair_interactions_per_s"].get<double>(), 0.0);
+  fs::remove_all(base);
+}
+
+TEST(CliSph, BadSceneIsAnInputErrorAndWritesNothing) {
+  const fs::path base = fs::temp_directory_path() / "tsesim_cli_sph_bad";
+  fs::remove_all(base);
+  fs::create_directories(base);
+  auto scene = nlohmann::json::parse(read(kScene));
+  scene["fluid"]["viscosity_Pa_s"] = -1;
+  std::ofstream(base / "bad.json") << scene.dump();
+  EXPECT_EQ(run("sph " + (base / "bad.json").string() + " -o " + (base / "out").string()), 2);
+  EXPECT_FALSE(fs::exists(base / "out"));
+  scene["fluid"]["viscosity_Pa_s"] = 0.1;
+  scene["fluid"]["viscosity"] = 0.1;  // no unit: unknown key
+  std::ofstream(base / "bad.json") << scene.dump();
+  EXPECT_EQ(run("sph " + (base / "bad.json").string() + " -o " + (base / "out").string()), 2);
+  EXPECT_FALSE(fs::exists(base / "out"));
+  fs::remove_all(base);
+}
+
+TEST(CliValidate, JsonListsCaseMeasuredExactError) {
+  const fs::path out = fs::temp_directory_path() / "tsesim_validate.json";
+  ASSERT_EQ(run("validate couette --json --resolution 10 --viscous-times 0.5", out), 0);
+  const auto j = nlohmann::json::parse(read(out));
+  ASSERT_EQ(j.size(), 2u);
+  for (const auto& r : j) {
+    for (const char* key : {"case", "measured", "exact", "rel_error"}) EXPECT_TRUE(r.contains(key)) << key;
+    EXPECT_LT(r["rel_error"].get<double>(), 0.05);
+  }
+  fs::remove(out);
+}
+
+}  // namespace
