@@ -60,6 +60,8 @@ nlohmann::json decay_fit_json(const DecayFit& f) {
           {"segments", segments},
           {"points_used", f.used},
           {"points_excluded", f.excluded},
+          {"sse_lnS", f.sse},
+          {"bic", f.bic},
           {"model", "ln S = ln S0 - k N per segment, segments not joined, breaks by exhaustive search, count by BIC"}};
 }
 
