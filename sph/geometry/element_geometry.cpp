@@ -42,14 +42,14 @@ int discs_per_period(double stagger, int flights) {
                                              stagger * 180.0 / pi, flights));
 }
 
+// The machine alone is known to be fine when this is asked, so the element's own parameters are to blame.
 std::string config_key(const std::string& quantity, const ElementSpec& e) {
   if (quantity == "stagger") return "stagger_deg";
   if (quantity == "disc_tip_clearance") return "disc_tip_clearance_mm";
-  if (quantity == "screw_barrel_clearance") return "screw_barrel_clearance_mm";
-  if (quantity == "clearance" && e.type == ElementType::kneading) return "disc_tip_clearance_mm";
-  if (quantity == "clearance" && e.screw_screw_clearance) return "screw_screw_clearance_mm";
-  if (quantity == "clearance" && e.screw_barrel_clearance) return "screw_barrel_clearance_mm";
-  return "machine";
+  if (quantity == "screw_barrel_clearance" && e.screw_barrel_clearance) return "screw_barrel_clearance_mm";
+  if (e.screw_screw_clearance) return "screw_screw_clearance_mm";
+  if (e.screw_barrel_clearance) return "screw_barrel_clearance_mm";
+  return e.type == ElementType::kneading ? "disc_tip_clearance_mm" : "machine";
 }
 
 std::string machine_key(const std::string& quantity) {
@@ -63,8 +63,8 @@ std::string machine_key(const std::string& quantity) {
 ElementGeometry::ElementGeometry(MachineSpec machine, ElementSpec element)
     : machine_(std::move(machine)),
       element_(std::move(element)),
-      screw_screw_(element_.screw_screw_clearance.value_or(machine_.screw_screw_clearance)),
-      profile_(std::make_shared<const ScrewProfile>(profile_params(machine_, element_, screw_screw_))),
+      profile_(std::make_shared<const ScrewProfile>(
+          profile_params(machine_, element_, element_.screw_screw_clearance.value_or(machine_.screw_screw_clearance)))),
       bore_(machine_.barrel_bore, machine_.centerline_distance) {
   if (!(profile_->tip_radius() < 0.5 * machine_.barrel_bore))
     throw GeometryError("screw_barrel_clearance", "the screw does not fit into the barrel bore");

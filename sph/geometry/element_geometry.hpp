@@ -45,7 +45,8 @@ class ElementGeometry {
   const ElementSpec& element() const { return element_; }
   const ScrewProfile& profile() const { return *profile_; }
   const FigureEightBore& bore() const { return bore_; }
-  double screw_screw_clearance() const { return screw_screw_; }
+  // Gap between the screws in a cross-section (for kneading discs, including their extra erosion).
+  double screw_screw_clearance() const { return 2.0 * profile_->params().erosion; }
   double screw_barrel_clearance() const { return 0.5 * machine_.barrel_bore - profile_->tip_radius(); }
 
   DerivedQuantities derived() const;
@@ -57,7 +58,6 @@ class ElementGeometry {
  private:
   MachineSpec machine_;
   ElementSpec element_;
-  double screw_screw_;
   std::shared_ptr<const ScrewProfile> profile_;
   FigureEightBore bore_;
 };

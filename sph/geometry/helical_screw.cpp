@@ -9,24 +9,51 @@ namespace {
 
 // Coarse samples of the bracket before the local refinement; the accuracy test against brute force on the
 // most twisted element (C10) is what fixes this number.
-constexpr int kScanIntervals = 12;
-constexpr double kGolden = 0.6180339887498949;
+constexpr int kScanIntervals = 8;
 
-// Golden-section minimum of f on [lo, hi] to within `tol`; returns the abscissa.
+// Brent's minimisation (golden section with parabolic steps) of f on [a, b], starting from x inside it
+// with known value fx; stops when x is known to within `tol`.
 template <class F>
-double golden_minimum(const F& f, double lo, double hi, double tol) {
-  double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
-  double f1 = f(x1), f2 = f(x2);
-  while (hi - lo > tol) {
-    if (f1 <= f2) {
-      hi = x2, x2 = x1, f2 = f1;
-      x1 = hi - kGolden * (hi - lo), f1 = f(x1);
+double brent_minimum(const F& f, double a, double b, double x, double fx, double tol) {
+  constexpr double golden = 0.3819660112501051, sqrt_eps = 1.4901161193847656e-08;
+  double w = x, v = x, fw = fx, fv = fx, d = 0.0, e = 0.0;
+  for (int iter = 0; iter < 100; ++iter) {
+    const double xm = 0.5 * (a + b), tol1 = sqrt_eps * std::abs(x) + tol / 3.0, tol2 = 2.0 * tol1;
+    if (std::abs(x - xm) <= tol2 - 0.5 * (b - a)) break;
+    bool parabolic = false;
+    if (std::abs(e) > tol1) {
+      double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw), p = (x - v) * q - (x - w) * r;
+      q = 2.0 * (q - r);
+      if (q > 0.0) p = -p;
+      q = std::abs(q);
+      const double e_prev = e;
+      e = d;
+      if (std::abs(p) < std::abs(0.5 * q * e_prev) && p > q * (a - x) && p < q * (b - x)) {
+        d = p / q;
+        const double u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = x < xm ? tol1 : -tol1;
+        parabolic = true;
+      }
+    }
+    if (!parabolic) {
+      e = x < xm ? b - x : a - x;
+      d = golden * e;
+    }
+    const double u = x + (std::abs(d) >= tol1 ? d : (d > 0.0 ? tol1 : -tol1));
+    const double fu = f(u);
+    if (fu <= fx) {
+      (u < x ? b : a) = x;
+      v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
     } else {
-      lo = x1, x1 = x2, f1 = f2;
-      x2 = lo + kGolden * (hi - lo), f2 = f(x2);
+      (u < x ? a : b) = u;
+      if (fu <= fw || w == x) {
+        v = w, fv = fw, w = u, fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u, fv = fu;
+      }
     }
   }
-  return f1 <= f2 ? x1 : x2;
+  return x;
 }
 
 }  // namespace
@@ -72,8 +99,8 @@ WallSample HelicalScrewWall::sample(const Vec3& x, double t) const {
     }
     // Near the minimum g is flat, so dz is found to about sqrt(ε)·g at best; 1e-7·g keeps the normal
     // (x − p)/|x − p| right to ~1e-7 and the distance to far below that.
-    dz_best = golden_minimum(g, std::max(-half, dz_best - step), std::min(half, dz_best + step),
-                             1e-7 * std::max(g_best, 1e-6 * accurate_));
+    dz_best = brent_minimum(g, std::max(-half, dz_best - step), std::min(half, dz_best + step), dz_best, g_best,
+                            1e-7 * std::max(g_best, 1e-6 * accurate_));
   }
   const double angle = theta0 + twist_ * dz_best;
   const auto h = section(dz_best);
