@@ -25,6 +25,32 @@ void intercepts(const LineFit& f, Estimate& root, Estimate& intercept) {
   root = {-a / b, std::sqrt(std::max(0.0, var))};
 }
 
+// Errors of y (empty: unknown) and of x (empty: none known) -> the effective errors for slope b, or empty when the
+// fit must stay unweighted (y's noise unknown, or some point would get a zero error).
+std::vector<double> effective_errors(std::span<const double> sy, std::span<const double> sx, double b) {
+  if (sy.empty()) return {};
+  std::vector<double> s(sy.begin(), sy.end());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s[i] = std::hypot(sy[i], sx.empty() ? 0.0 : b * sx[i]);
+    if (!(s[i] > 0.0)) return {};
+  }
+  return s;
+}
+
+// Fits `fit(errors)` with effective errors, refining the slope they rest on; `slope_of` reads it from a fit.
+template <class Fit, class Slope>
+auto effective_variance_fit(std::span<const double> sy, std::span<const double> sx, Fit fit, Slope slope_of) {
+  auto f = fit(std::vector<double>{});
+  for (int it = 0; it < 20; ++it) {
+    const double b = slope_of(f);
+    const auto s = effective_errors(sy, sx, b);
+    if (s.empty()) break;
+    f = fit(s);
+    if (std::abs(slope_of(f) - b) <= 1e-13 * std::abs(b)) break;
+  }
+  return f;
+}
+
 }  // namespace
 
 Characteristic fit_characteristic(std::span<const OperatingPoint> points, bool neutral) {
@@ -33,22 +59,29 @@ Characteristic fit_characteristic(std::span<const OperatingPoint> points, bool n
   if (n < need)
     throw InputError(fmt::format("characteristic fit: a {} element needs at least {} operating points, got {}",
                                  neutral ? "flow-neutral" : "conveying", need, n));
-  std::vector<double> v, dp, p, sp;
-  bool all_errors = true;
+  std::vector<double> v, dp, p, sp, sv;
+  bool p_errors = true, v_errors = true;
   for (const auto& q : points) {
     v.push_back(q.v_star);
     dp.push_back(q.dp_star);
     p.push_back(q.p_star);
     sp.push_back(q.p_star_stderr);
-    all_errors = all_errors && q.p_star_stderr > 0.0;
+    sv.push_back(q.v_star_stderr);
+    p_errors = p_errors && q.p_star_stderr > 0.0;
+    v_errors = v_errors && q.v_star_stderr > 0.0;
   }
-  if (!all_errors) sp.clear();
+  if (!p_errors) sp.clear();
+  if (!v_errors) sv.clear();
+  // Δp* is exact: its own error is zero, so with V* errors the pressure fit is weighted by |b| σ_V alone.
+  const std::vector<double> sdp = v_errors ? std::vector<double>(n, 0.0) : std::vector<double>{};
 
   Characteristic c;
   c.neutral = neutral;
   c.points = n;
   if (neutral) {
-    const auto pressure = fit_through_origin(v, dp);
+    const auto pressure = effective_variance_fit(
+        sdp, sv, [&](const std::vector<double>& s) { return fit_through_origin(v, dp, s); },
+        [](const ProportionalFit& f) { return f.slope; });
     c.A0 = {-pressure.slope, std::sqrt(pressure.var_slope)};
     c.r2_pressure = pressure.r2;
     const auto power = fit_constant(p, sp);
@@ -56,10 +89,13 @@ Characteristic fit_characteristic(std::span<const OperatingPoint> points, bool n
     c.r2_power = std::numeric_limits<double>::quiet_NaN();
     return c;
   }
-  const auto pressure = fit_line(v, dp);
+  auto line_slope = [](const LineFit& f) { return f.slope; };
+  const auto pressure = effective_variance_fit(
+      sdp, sv, [&](const std::vector<double>& s) { return fit_line(v, dp, s); }, line_slope);
   intercepts(pressure, c.A1, c.A2);
   c.r2_pressure = pressure.r2;
-  const auto power = fit_line(v, p, sp);
+  const auto power = effective_variance_fit(
+      sp, sv, [&](const std::vector<double>& s) { return fit_line(v, p, s); }, line_slope);
   intercepts(power, c.B1, c.B2);
   c.r2_power = power.r2;
   return c;

@@ -2,10 +2,14 @@
 // Pressure and power characteristics of one element from its operating points (thesis Eqs. 2.7-2.8, Table 4.1):
 //   conveying (and any element that is not flow-neutral): Δp* = A2 (1 - V*/A1), P* = B2 (1 - V*/B1)
 //   flow-neutral (K60 for three flights, see mirror.hpp for the rule): Δp* = -A0 V*, P* = B0
-// Δp* is set exactly by the body force, so Δp* on V* is fitted without weights; P* on V* is weighted by the P*
-// standard errors when every point has one. The errors of V* are not propagated into the fits: at the noise of a
-// converged run (stderr/|V*| of a per cent) the bias this leaves in the slope, var(V* noise)/var(V*), is below
-// 1e-3 for points spread over the characteristic.
+// Δp* is set exactly by the body force; V* and P* carry the noise of their time averages. When every point has a
+// V* standard error, the fits are weighted by the effective variance (Orear 1982): σ_eff^2 = σ_y^2 + b^2 σ_V^2,
+// with σ_y = 0 for Δp* and σ_P* for P* (which then needs a P* error on every point as well), and b the slope,
+// refined by refitting. To first order this is the error a V* error makes in y, so two operating points already
+// give finite standard errors. The noises of V* and P* of one run are taken as uncorrelated. Without V* errors the
+// pressure fit is unweighted and the power fit is weighted by the P* errors when every point has one. The estimate
+// stays the regression of y on V*: the bias that noise in V* leaves in the slope, var(V* noise)/var(V*), is below
+// 1e-3 at the per-cent errors of converged runs spread over the characteristic.
 // From a line y = a + b x: A2 = a and A1 = -a/b, with the delta-method variance
 //   var A1 = var a / b^2 + a^2 var b / b^4 - 2 a cov(a,b) / b^3,
 // and the same for B2, B1. A line with b = 0 has no finite root: A1 (or B1) is then infinite.
@@ -19,6 +23,7 @@ struct OperatingPoint {
   double dp_star;
   double p_star;
   double p_star_stderr = 0.0;  // 0 when unknown
+  double v_star_stderr = 0.0;  // 0 when unknown
 };
 
 struct Estimate {

@@ -62,6 +62,37 @@ TEST(CalibCharacteristicFit, PropagatedErrorsOfTheInterceptsMatchTheirScatter) {
   EXPECT_NEAR(var_b1, variance(b1), 0.1 * variance(b1));
 }
 
+TEST(CalibCharacteristicFit, TwoRunsWithThroughputErrorsGiveFirstOrderErrors) {
+  // As from SPH: Δp* set exactly, V* and P* measured with stated errors (σ_V = 0.003, σ_P = 0.05). Two points fix
+  // both lines, so all the error comes from the stated ones; the effective variance must reproduce the scatter of
+  // A1, A2, B1, B2 over replicates (first order: within 10 %, the sampling error being 1.6 % at R = 8000).
+  const double A1 = 0.3, A2 = 12.0, B1 = 0.9, B2 = 8.0, sv = 0.003, sp = 0.05;
+  const int R = 8000;
+  std::mt19937 rng(17);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> est[4];
+  double var[4] = {0, 0, 0, 0};
+  for (int r = 0; r < R; ++r) {
+    std::vector<OperatingPoint> p;
+    for (double dp : {0.0, 8.0}) {
+      const double v = A1 * (1 - dp / A2);
+      p.push_back({v + sv * g(rng), dp, B2 * (1 - v / B1) + sp * g(rng), sp, sv});
+    }
+    const auto c = fit_characteristic(p, false);
+    const Estimate e[4] = {c.A1, c.A2, c.B1, c.B2};
+    for (int k = 0; k < 4; ++k) {
+      est[k].push_back(e[k].value);
+      var[k] += e[k].stderr_value * e[k].stderr_value / R;
+    }
+  }
+  for (int k = 0; k < 4; ++k) {
+    double m = 0, s = 0;
+    for (double x : est[k]) m += x / R;
+    for (double x : est[k]) s += (x - m) * (x - m) / (R - 1);
+    EXPECT_NEAR(var[k], s, 0.1 * s) << "coefficient " << k;
+  }
+}
+
 TEST(CalibCharacteristicFit, PowerPointsAreWeightedByTheirErrors) {
   // Three points on P* = 8 (1 - V*/0.9) with small errors and one far off with a huge one: the fit keeps the line.
   auto p = conveying({0.05, 0.15, 0.25, 0.2}, 0.3, 12.0, 0.9, 8.0);
