@@ -118,6 +118,15 @@ TEST(CalibCharacteristicFit, FlowNeutralElementGivesA0AndB0) {
   EXPECT_TRUE(std::isnan(c.r2_power));
 }
 
+TEST(CalibCharacteristicFit, OneNeutralRunCarriesTheErrorOfItsThroughput) {
+  // A0 = -Δp*/V* from one run: to first order δA0/A0 = δV*/V*.
+  const std::vector<OperatingPoint> p{{-0.05, 2.0, 6.0, 0.1, 0.001}};
+  const auto c = fit_characteristic(p, true);
+  EXPECT_NEAR(c.A0.value, 40.0, 1e-12);
+  EXPECT_NEAR(c.A0.stderr_value, 40.0 * 0.001 / 0.05, 1e-12);
+  EXPECT_NEAR(c.B0.stderr_value, 0.1, 1e-15);
+}
+
 TEST(CalibCharacteristicFit, RejectsTooFewPoints) {
   const auto one = conveying({0.1}, 0.3, 12.0, 0.9, 8.0);
   EXPECT_THROW(fit_characteristic(one, false), tsesim::InputError);

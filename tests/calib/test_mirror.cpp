@@ -16,9 +16,9 @@ TEST(CalibMirror, FitOfMirroredPointsIsTheMirroredFit) {
   std::normal_distribution<double> g(0.0, 0.05);
   std::vector<OperatingPoint> right, left;
   for (double v : {0.02, 0.1, 0.17, 0.24}) {
-    const OperatingPoint q{v, 10 * (1 - v / 0.28) + g(rng), 7 * (1 - v / 0.8) + g(rng), 0.02};
+    const OperatingPoint q{v, 10 * (1 - v / 0.28) + g(rng), 7 * (1 - v / 0.8) + g(rng), 0.02, 0.004};
     right.push_back(q);
-    left.push_back({-q.v_star, -q.dp_star, q.p_star, q.p_star_stderr});
+    left.push_back({-q.v_star, -q.dp_star, q.p_star, q.p_star_stderr, q.v_star_stderr});
   }
   const auto m = mirror_to_other_hand(fit_characteristic(right, false));
   const auto l = fit_characteristic(left, false);
