@@ -152,6 +152,13 @@ DecayFit fit_segregation_decay_fixed(std::span<const double> N, std::span<const 
 
 DecayFit fit_segregation_decay(std::span<const double> N, std::span<const double> S, const DecayFitOptions& opt) {
   const Prepared p = prepare(N, S, opt);
+  if (p.x.size() < opt.min_points) {
+    DecayFit none;
+    none.used = p.x.size();
+    none.excluded = p.excluded;
+    none.sse = none.bic = kNaN;
+    return none;
+  }
   DecayFit best = fit_with(p, 0, opt);
   for (std::size_t b = 1; b <= std::min<std::size_t>(opt.max_breaks, 2); ++b) {
     if (p.x.size() < (b + 1) * opt.min_points) break;

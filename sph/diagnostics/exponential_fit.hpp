@@ -44,7 +44,8 @@ struct DecayFitOptions {
   double resolution = 1e-6;    // in ln S, see the BIC note above
 };
 
-// Chooses 0 to max_breaks breaks by BIC.
+// Chooses 0 to max_breaks breaks by BIC. Fewer than min_points usable points (a tracer that mixed down to the
+// floor at once) give a fit without segments, whose rates are NaN, rather than an error at the end of a run.
 DecayFit fit_segregation_decay(std::span<const double> N, std::span<const double> S, const DecayFitOptions& opt = {});
 
 // Exactly `breaks` breaks.

@@ -10,7 +10,7 @@
 namespace tsesim::diag {
 
 double fitted_segregation(const DecayFit& fit, double N) {
-  if (fit.segments.empty()) throw InputError("segregation curve: the decay fit has no segment");
+  if (fit.segments.empty()) return std::nan("");
   std::size_t s = 0;
   while (s < fit.breaks_N.size() && N > fit.breaks_N[s]) ++s;
   return fit.segments[s].S0 * std::exp(-fit.segments[s].k * N);
@@ -22,7 +22,7 @@ void write_segregation_curve(RunFolder& folder, const std::string& stem, const s
   if (N.size() != S.size()) throw InputError(fmt::format("segregation curve: {} N but {} S", N.size(), S.size()));
   std::string csv = "N,S,S_fit\n";
   for (std::size_t i = 0; i < N.size(); ++i)
-    csv += fmt::format("{:.9g},{:.9g},{:.9g}\n", N[i], S[i], fitted_segregation(fit, N[i]));
+    csv += fmt::format("{:.9g},{:.9g},{:.9g}\n", N[i], S[i], fitted_segregation(fit, N[i]));  // gnuplot skips nan
   folder.write_text(stem + ".csv", csv);
 
   std::string marks;

@@ -9,7 +9,8 @@
 
 namespace tsesim::diag {
 
-// The fitted S at N: the model of the segment whose range (between the reported breaks) holds N.
+// The fitted S at N: the model of the segment whose range (between the reported breaks) holds N; NaN for a fit
+// without segments.
 double fitted_segregation(const DecayFit& fit, double N);
 
 // `S_random` is Segregation::S_random, drawn as the floor a random mixture reaches (NaN leaves it out).

@@ -105,6 +105,19 @@ TEST(DiagnosticsExponentialFit, PointsAtOrBelowTheFloorAreLeftOut) {
   EXPECT_NEAR(f.k3(), 0.5, 1e-10);
 }
 
+TEST(DiagnosticsExponentialFit, TooFewPointsAboveTheFloorGiveNoRates) {
+  // Mixed down to the floor after two samples: the automatic fit reports no segment, the fixed one refuses.
+  const std::vector<double> N{0.0, 0.5, 1.0, 1.5}, S{0.8, 0.3, 0.05, 0.04};
+  DecayFitOptions opt;
+  opt.min_S = 0.1;
+  const auto f = fit_segregation_decay(N, S, opt);
+  EXPECT_TRUE(f.segments.empty());
+  EXPECT_EQ(f.used, 2u);
+  EXPECT_EQ(f.excluded, 2u);
+  EXPECT_TRUE(std::isnan(f.k3()));
+  EXPECT_THROW(fit_segregation_decay_fixed(N, S, 0, opt), tsesim::InputError);
+}
+
 TEST(DiagnosticsExponentialFit, RejectsBadInput) {
   const std::vector<double> N{0.0, 0.1, 0.1, 0.3}, S{1, 0.9, 0.8, 0.7};
   EXPECT_THROW(fit_segregation_decay(N, S), tsesim::InputError);

@@ -46,3 +46,19 @@ TEST(DiagnosticsSegregationPlot, CurveHoldsTheDataAndTheFittedModel) {
   }
   fs::remove_all(dir);
 }
+
+TEST(DiagnosticsSegregationPlot, AFitWithoutSegmentsLeavesTheModelColumnEmpty) {
+  const std::vector<double> N{0.0, 0.5}, S{0.8, 0.3};
+  const DecayFit none;
+  EXPECT_TRUE(std::isnan(fitted_segregation(none, 0.2)));
+  const fs::path dir = fs::temp_directory_path() / "tsesim_test_segregation_plot_none";
+  fs::remove_all(dir);
+  tsesim::RunFolder folder(dir, "test", {"test"});
+  write_segregation_curve(folder, "S_cross", "cross", N, S, none, std::nan(""));
+  std::ifstream in(dir / "S_cross.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(row, "0,0.8,nan");
+  fs::remove_all(dir);
+}
