@@ -11,6 +11,7 @@
 #include "common/output.hpp"
 #include "common/plot.hpp"
 #include "sph/geometry/element_geometry.hpp"
+#include "sph/geometry/gap_survey.hpp"
 #include "sph/geometry/surface_mesh.hpp"
 
 namespace tsesim::app {
@@ -33,7 +34,7 @@ class GeometryCommand : public Command {
     sub.add_option("element", element_, "Element (name like nano16/C15 in configs/elements, or a path)")->required();
     sub.add_flag("--json", json_,
                  "Print the derived quantities as one JSON object (A_free_mm2, V_free_mm3, length_mm, period_mm, "
-                 "tip_angle_deg, channel_depth_mm, clearances in mm)");
+                 "tip_angle_deg, channel_depth_mm, clearances and the smallest 3-D screw gap in mm)");
     sub.add_option("--angle-deg", angle_deg_, "Screw rotation angle of the pictures, in the running sense [deg]");
     sub.add_option("--z-mm", z_mm_, "Axial position of the cross-section picture [mm]");
     sub.add_option("-o,--output", output_, "Output folder (default out/geometry-<element>)");
@@ -50,7 +51,8 @@ class GeometryCommand : public Command {
                               {"tip_angle_deg", d.tip_angle * deg},
                               {"channel_depth_mm", d.channel_depth * 1e3},
                               {"screw_barrel_clearance_mm", g.screw_barrel_clearance() * 1e3},
-                              {"screw_screw_clearance_mm", g.screw_screw_clearance() * 1e3}};
+                              {"screw_screw_clearance_mm", g.screw_screw_clearance() * 1e3},
+                              {"smallest_screw_gap_3d_mm", geometry::smallest_screw_gap(g) * 1e3}};
     if (!(std::abs(z_mm_) < 1e6)) throw InputError(fmt::format("--z-mm {}: expected a finite position", z_mm_));
 
     const std::string stem = std::filesystem::path(element_).stem().string();
@@ -94,6 +96,8 @@ class GeometryCommand : public Command {
     std::printf("  channel depth     %12.4f mm\n", d.channel_depth * 1e3);
     std::printf("  screw-barrel gap  %12.4f mm\n", g.screw_barrel_clearance() * 1e3);
     std::printf("  screw-screw gap   %12.4f mm (in the cross-section)\n", g.screw_screw_clearance() * 1e3);
+    std::printf("  smallest 3-D gap  %12.4f mm (between the screws, sampled)\n",
+                q["smallest_screw_gap_3d_mm"].get<double>());
     std::fflush(stdout);
     if (!plot.rendered) spdlog::warn("section.png not rendered: {}", plot.message);
     spdlog::info("wrote {}", folder.dir().string());

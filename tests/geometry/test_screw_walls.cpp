@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "geom_test_util.hpp"
+#include "sph/geometry/gap_survey.hpp"
 #include "sph/geometry/helical_screw.hpp"
 #include "sph/geometry/kneading_screw.hpp"
 
@@ -196,6 +197,20 @@ TEST(KneadingScrew, DiscsSelfWipeWithTheirClearance) {
     closest = std::min(closest, w.screw1->sample(x, 0.0).distance);
   }
   EXPECT_GE(closest, disc_gap * (1.0 - 1e-9));
+}
+
+TEST(GapSurvey, SteeperHelicesComeCloserAndKneadingDiscsTouchAtJoints) {
+  const auto machine = testing::nano16_like();
+  const double s = machine.screw_screw_clearance;
+  const double c10 = smallest_screw_gap(ElementGeometry(machine, testing::conveying(10e-3)), 30, 100);
+  const double c20 = smallest_screw_gap(ElementGeometry(machine, testing::conveying(20e-3)), 30, 100);
+  const double c80 = smallest_screw_gap(ElementGeometry(machine, testing::conveying(80e-3)), 30, 100);
+  EXPECT_LT(c10, c20);
+  EXPECT_LT(c20, c80);
+  EXPECT_LT(c80, s * (1.0 + 1e-6));
+  EXPECT_GT(c80, 0.95 * s);  // nearly straight flights: nearly the section gap
+  EXPECT_GT(c10, 0.3 * s);
+  EXPECT_LT(smallest_screw_gap(ElementGeometry(machine, testing::kneading(pi / 6.0, 4)), 30, 100), 1e-9);
 }
 
 }  // namespace
