@@ -1,0 +1,136 @@
+// tsesim element: one fully filled screw element in SPH (thesis §3.3): V*, Δp*, P* and, on request, tracer mixing.
+#include <cmath>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "app/command.hpp"
+#include "common/errors.hpp"
+#include "common/output.hpp"
+#include "common/parallel.hpp"
+#include "sph/diagnostics/segregation_plot.hpp"
+#include "sph/diagnostics/series_plot.hpp"
+#include "sph/diagnostics/summary.hpp"
+#include "sph/scene/element_run.hpp"
+
+namespace tsesim::app {
+namespace {
+
+class ElementCommand : public Command {
+ public:
+  void configure(CLI::App& sub) override {
+    sub.add_option("element", element_, "Element config: <machine>/<ID> (configs/elements) or a path")->required();
+    sub.add_option("--fz", o_.fz, "Opposing specific body force f_z [m/s^2] (Delta p = L rho f_z)");
+    sub.add_option("--speed-rpm", speed_rpm_, "Screw speed n [1/min]")->check(CLI::PositiveNumber);
+    sub.add_option("--density-kg-m3", o_.density, "Reference density rho0 [kg/m^3]")->check(CLI::PositiveNumber);
+    sub.add_option("--viscosity-Pa-s", o_.viscosity, "Dynamic viscosity eta [Pa s]")->check(CLI::PositiveNumber);
+    sub.add_option("--sound-speed-m-s", o_.sound_speed, "Artificial speed of sound c [m/s]")->check(CLI::PositiveNumber);
+    sub.add_option("--dx-mm", dx_mm_, "Particle spacing [mm] (rounded so the cell holds whole spacings)")
+        ->check(CLI::PositiveNumber);
+    sub.add_option("--h-over-dx", o_.h_over_dx, "Smoothing length h / dx")->check(CLI::Range(1.0, 2.0));
+    sub.add_option("--pbg-Pa", o_.background_pressure, "Background pressure p_bg [Pa] (<0: thesis Table 3.2 value)");
+    sub.add_option("--cell-length-mm", cell_mm_,
+                   "Simulated axial length [mm] (0: the shortest period; the full element with --mixing)")
+        ->check(CLI::NonNegativeNumber);
+    sub.add_option("--dt-factor", o_.dt_factor, "Factor on the smallest time-step limit (Eqs. 3.23-3.25)")
+        ->check(CLI::Range(1e-3, 1.0));
+    sub.add_option("--dt-s", o_.fixed_dt, "Fixed time step [s] (0: from the limits)")->check(CLI::NonNegativeNumber);
+    sub.add_option("--kernel", kernel_, "SPH kernel")->check(CLI::IsMember({"cubic_spline", "wendland_c2"}));
+    sub.add_option("--max-rev", c_.max_revolutions, "Revolutions at most (characteristic run)")->check(CLI::PositiveNumber);
+    sub.add_option("--min-rev", c_.min_revolutions, "Revolutions at least before stopping on convergence")
+        ->check(CLI::NonNegativeNumber);
+    sub.add_option("--tol", c_.tolerance.relative, "Stop when stderr/|mean| of V* and P* is below this")
+        ->check(CLI::PositiveNumber);
+    sub.add_option("--tol-abs-vstar", c_.tolerance.absolute, "Or when stderr(V*) is below this (for V* near 0)")
+        ->check(CLI::NonNegativeNumber);
+    sub.add_flag("--mixing", c_.mixing, "Set axial, cross and quarter tracers and sample their segregation");
+    sub.add_option("--tracer-start-rev", c_.tracer_start_revolutions, "Revolutions before the tracers are set")
+        ->check(CLI::NonNegativeNumber);
+    sub.add_option("--mixing-rev", c_.mixing_revolutions, "Revolutions simulated after the tracers are set")
+        ->check(CLI::PositiveNumber);
+    sub.add_option("--box-mm", box_mm_, "Edge of the cubic segregation sample boxes [mm]")->check(CLI::PositiveNumber);
+    sub.add_option("-o,--output", out_, "Output folder (default out/element-<ID>-fz<f_z>)");
+  }
+
+  int run(const Context& ctx) override {
+    ensure_mpi();
+    const auto g = geometry::ElementGeometry::load(element_);
+    o_.speed_rps = speed_rpm_ / 60.0;
+    o_.dx = dx_mm_ * 1e-3;
+    o_.kernel = sph::kernel_from_name(kernel_);
+    c_.box_m = box_mm_ * 1e-3;
+    o_.cell_length = cell_mm_ > 0 ? cell_mm_ * 1e-3 : (c_.mixing ? g.derived().length : 0.0);
+    auto scene = sph::make_element_scene(g, o_);
+    const std::string id = g.element().name;
+    sph::Simulation sim(scene.setup);
+    spdlog::info("{}: {} particles, dx = {:.4g} mm, cell {:.4g} mm, dt = {:.3g} s, p_bg = {:g} Pa{}", id,
+                 sim.particles().size(), scene.dx * 1e3, scene.cell_length * 1e3, sim.dt(),
+                 scene.setup.fluid.background_pressure, scene.pbg_from_table ? " (Table 3.2)" : "");
+
+    RunFolder folder(out_.empty() ? default_output_dir("element", fmt::format("{}-fz{:g}", id, o_.fz)) : std::filesystem::path(out_),
+                     "element", ctx.command_line);
+    const auto r = sph::run_element(sim, scene, g, o_, c_);
+
+    diag::write_series_curve(folder, "V_star", "V*", r.t, r.v_star, r.v);
+    diag::write_series_curve(folder, "P_star", "P*", r.t, r.p_star, r.p);
+    nlohmann::json summary = diag::element_summary(r.v, r.dp_star, r.p);
+    summary["element"] = element_;
+    summary["fz_m_s2"] = o_.fz;
+    summary["particles"] = sim.particles().size();
+    summary["steps"] = r.steps;
+    summary["revolutions"] = r.revolutions;
+    summary["wall_time_s"] = r.wall_seconds;
+    summary["stop_reason"] = r.stop_reason;
+    summary["dx_mm"] = scene.dx * 1e3;
+    summary["dt_s"] = sim.dt();
+    summary["sound_speed_m_s"] = o_.sound_speed;
+    summary["background_pressure_Pa"] = scene.setup.fluid.background_pressure;
+    summary["cell_length_mm"] = scene.cell_length * 1e3;
+    summary["A_free_mm2"] = scene.free_area * 1e6;
+    summary["particle_steps_per_s"] = r.particle_steps_per_s;
+    summary["pair_interactions_per_s"] = r.pairs_per_s;
+    if (c_.mixing) {
+      nlohmann::json mix;
+      mix["tracer_time_s"] = r.mixing.tracer_time;
+      for (int k = 0; k < 3; ++k) {
+        const std::string kind = sph::kTracerKinds[k];
+        diag::write_segregation_curve(folder, "segregation_" + kind, kind, r.mixing.N, r.mixing.S[k], r.mixing.fits[k],
+                                      r.mixing.last[k].S_random);
+        mix[kind] = {{"segregation", diag::segregation_json(r.mixing.last[k], r.mixing.rule, c_.box_m)},
+                     {"decay_fit", diag::decay_fit_json(r.mixing.fits[k])}};
+      }
+      summary["mixing"] = mix;
+    }
+    folder.write_json("summary.json", summary);
+    folder.finish({{"element", element_},
+                   {"fz_m_s2", o_.fz},
+                   {"speed_rpm", speed_rpm_},
+                   {"density_kg_m3", o_.density},
+                   {"viscosity_Pa_s", o_.viscosity},
+                   {"sound_speed_m_s", o_.sound_speed},
+                   {"dx_mm", scene.dx * 1e3},
+                   {"h_over_dx", o_.h_over_dx},
+                   {"background_pressure_Pa", scene.setup.fluid.background_pressure},
+                   {"cell_length_mm", scene.cell_length * 1e3},
+                   {"dt_factor", o_.dt_factor},
+                   {"kernel", kernel_},
+                   {"mixing", c_.mixing}},
+                  summary);
+    if (is_output_rank())
+      fmt::print("{}  f_z = {:g} m/s2: V* = {:.5f} ± {:.5f}, dp* = {:.4g}, P* = {:.4g} ± {:.3g}  ({}, {:.2f} rev, {:.0f} s)\n",
+                 id, o_.fz, summary["V_star"].get<double>(), r.v.average.stderr_mean, r.dp_star,
+                 summary["P_star"].get<double>(), r.p.average.stderr_mean, r.stop_reason, r.revolutions,
+                 r.wall_seconds);
+    return 0;
+  }
+
+ private:
+  std::string element_, kernel_ = "cubic_spline", out_;
+  sph::ElementRunOptions o_;
+  sph::ElementRunControl c_;
+  double speed_rpm_ = 150.0, dx_mm_ = 0.15, cell_mm_ = 0.0, box_mm_ = 0.5;
+};
+
+}  // namespace
+TSESIM_REGISTER_COMMAND(ElementCommand, "element", 40, "SPH of one fully filled screw element: V*, dp*, P*, mixing");
+}  // namespace tsesim::app

@@ -1,0 +1,163 @@
+#include "sph/scene/element_run.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "sph/diagnostics/dimensionless.hpp"
+#include "sph/diagnostics/tracers.hpp"
+
+namespace tsesim::sph {
+
+namespace {
+
+// Power into the fluid: the wall takes torque T_k about its axis from the fluid, so it gives −T_k ω_k.
+double screw_power(const Simulation& sim) {
+  double p = 0.0;
+  const auto& walls = sim.setup().walls;
+  for (std::size_t k = 0; k < walls.size(); ++k) p -= sim.wall_torque(k) * walls[k]->angular_speed();
+  return p;
+}
+
+// Tracer labels as one code per particle: 2 × axial + cross, the quarter label, from which axial (code / 2) and
+// cross (code % 2) follow. One label array thus carries all three kinds.
+void set_tracers(Simulation& sim, const ElementScene& scene, const geometry::ElementGeometry& g) {
+  const auto& p = sim.particles();
+  const diag::TracerCell cell{0.0, scene.cell_length, g.machine().centerline_distance};
+  const auto quarter = diag::tracer_labels(diag::TracerKind::quarter, p.x, p.z, cell);
+  auto& label = sim.labels();
+  for (std::size_t i = 0; i < quarter.size(); ++i) label[i] = quarter[i];
+}
+
+class SegregationSampler {
+ public:
+  SegregationSampler(const ElementScene& scene, const ElementRunControl& c)
+      : lattice_{scene.setup.box.lo, scene.setup.box.hi, c.box_m},
+        rule_(diag::box_rule_for_spacing(c.box_m, scene.dx, c.box_tolerance)),
+        half_diagonal_(0.5 * std::sqrt(3.0) * c.box_m) {}
+
+  const diag::BoxRule& rule() const { return rule_; }
+
+  std::array<diag::Segregation, 3> sample(const Simulation& sim) {
+    const auto& p = sim.particles();
+    const std::size_t n = p.size();
+    for (auto& l : labels_) l.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto code = static_cast<std::uint8_t>(p.label[i]);
+      labels_[0][i] = code / 2;
+      labels_[1][i] = code % 2;
+      labels_[2][i] = code;
+    }
+    const double t = sim.time();
+    const auto& walls = sim.setup().walls;
+    // A box is cut when a wall comes closer to its centre than the half diagonal (the distances are exact there).
+    const diag::BoxCutTest cut = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+      const Eigen::Vector3d centre = 0.5 * (lo + hi);
+      for (const auto& w : walls)
+        if (w->sample(centre, t).distance < half_diagonal_) return true;
+      return false;
+    };
+    std::array<diag::Segregation, 3> out;
+    const int species[3] = {2, 2, 4};
+    for (int k = 0; k < 3; ++k) out[k] = diag::segregation(p.x, p.y, p.z, labels_[k], species[k], lattice_, rule_, cut);
+    return out;
+  }
+
+ private:
+  diag::BoxLattice lattice_;
+  diag::BoxRule rule_;
+  double half_diagonal_;
+  std::array<std::vector<std::uint8_t>, 3> labels_;
+};
+
+}  // namespace
+
+ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const geometry::ElementGeometry& g,
+                             const ElementRunOptions& o, const ElementRunControl& c) {
+  ElementRunResult r;
+  const auto& m = g.machine();
+  const diag::Scales scales{o.viscosity, o.speed_rps, m.barrel_bore, scene.cell_length};
+  r.dp_star = diag::pressure_star(diag::pressure_rise(scene.cell_length, o.density, o.fz), scales);
+  const double period = diag::geometric_period(m.flights, o.speed_rps);
+  const double rev_time = 1.0 / o.speed_rps;
+  const double sample_dt = period / c.samples_per_period;
+
+  const double t_limit_flow = c.max_revolutions * rev_time;
+  double t_end = t_limit_flow;
+  Progress progress(fmt::format("element {}", g.element().name), c.mixing ? c.tracer_start_revolutions + c.mixing_revolutions
+                                                                          : c.max_revolutions,
+                    "rev");
+  SegregationSampler sampler(scene, c);
+  r.mixing.rule = sampler.rule();
+  const double seg_dt = rev_time / c.segregation_samples_per_revolution;
+  bool tracers_set = false, flow_converged = false;
+  double next_sample = sample_dt, next_check = period, next_seg = 0.0;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const double pairs0 = sim.pair_interactions(), psteps0 = sim.particle_steps();
+  while (sim.time() < t_end) {
+    sim.step();
+    const double t = sim.time();
+    if (t >= next_sample) {
+      next_sample += sample_dt;
+      r.t.push_back(t);
+      r.v_star.push_back(diag::throughput_star(scene.free_area * sim.mean_velocity().z(), scales));
+      r.p_star.push_back(diag::power_star(screw_power(sim), scales));
+    }
+    if (!flow_converged && t >= next_check) {
+      next_check += period;
+      r.v = diag::analyse_series(r.t, r.v_star, period, c.tolerance);
+      diag::Tolerance pt = c.tolerance;
+      pt.absolute = 0.0;
+      r.p = diag::analyse_series(r.t, r.p_star, period, pt);
+      if (t >= c.min_revolutions * rev_time && r.v.converged && r.p.converged && r.v.startup.settled &&
+          r.p.startup.settled) {
+        flow_converged = true;
+        if (!c.mixing) {
+          r.stop_reason = "averages converged";
+          break;
+        }
+      }
+    }
+    if (c.mixing && !tracers_set && t >= c.tracer_start_revolutions * rev_time &&
+        (flow_converged || t >= 2.0 * c.tracer_start_revolutions * rev_time)) {
+      set_tracers(sim, scene, g);
+      tracers_set = true;
+      r.mixing.tracer_time = t;
+      next_seg = t;
+      t_end = t + c.mixing_revolutions * rev_time;
+    }
+    if (tracers_set && t >= next_seg) {
+      next_seg += seg_dt;
+      const auto s = sampler.sample(sim);
+      r.mixing.N.push_back((t - r.mixing.tracer_time) * o.speed_rps);
+      for (int k = 0; k < 3; ++k) r.mixing.S[k].push_back(s[k].S);
+      r.mixing.last = s;
+    }
+    progress.update(t * o.speed_rps);
+  }
+  if (r.stop_reason.empty()) r.stop_reason = c.mixing ? "mixing revolutions done" : "revolution limit reached";
+  progress.finish();
+
+  r.v = diag::analyse_series(r.t, r.v_star, period, c.tolerance);
+  diag::Tolerance pt = c.tolerance;
+  pt.absolute = 0.0;
+  r.p = diag::analyse_series(r.t, r.p_star, period, pt);
+  if (c.mixing) {
+    for (int k = 0; k < 3 && r.mixing.N.size() >= 3; ++k) {
+      diag::DecayFitOptions fo;
+      fo.min_S = r.mixing.last[k].S_random;
+      r.mixing.fits[k] = diag::fit_segregation_decay(r.mixing.N, r.mixing.S[k], fo);
+    }
+  }
+  r.steps = sim.steps();
+  r.revolutions = sim.time() * o.speed_rps;
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.particle_steps_per_s = (sim.particle_steps() - psteps0) / r.wall_seconds;
+  r.pairs_per_s = (sim.pair_interactions() - pairs0) / r.wall_seconds;
+  return r;
+}
+
+}  // namespace tsesim::sph

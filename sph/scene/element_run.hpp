@@ -1,0 +1,56 @@
+#pragma once
+// Runs an element scene: samples V* and P* a few times per geometric period, detects the start-up, stops once the
+// period averages have converged (or at a revolution limit), and, only when mixing is asked for, sets the tracers
+// once the flow is steady and samples the segregation of each tracer kind against revolutions.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "common/progress.hpp"
+#include "sph/diagnostics/exponential_fit.hpp"
+#include "sph/diagnostics/segregation.hpp"
+#include "sph/diagnostics/time_average.hpp"
+#include "sph/scene/element_scene.hpp"
+
+namespace tsesim::sph {
+
+struct ElementRunControl {
+  double max_revolutions = 2.0;
+  double min_revolutions = 0.25;
+  int samples_per_period = 20;
+  diag::Tolerance tolerance{0.02, 2e-4, 3};  // relative on V* and P*; absolute on V* (a neutral element's V* ~ 0)
+  // Mixing (tracers and segregation); off for a characteristic-only run.
+  bool mixing = false;
+  double tracer_start_revolutions = 0.5;  // tracers are set here, or later if the flow has not settled
+  double mixing_revolutions = 5.0;        // simulated after the tracers are set
+  double box_m = 5e-4;
+  double box_tolerance = 2.0;             // particles either side of (box/dx)^3
+  int segregation_samples_per_revolution = 20;
+};
+
+inline constexpr std::array<const char*, 3> kTracerKinds{"axial", "cross", "quarter"};
+
+struct MixingResult {
+  std::vector<double> N;                       // revolutions since the tracers were set
+  std::array<std::vector<double>, 3> S;        // per tracer kind, in kTracerKinds order
+  std::array<diag::Segregation, 3> last;       // the final sample, with its box census
+  std::array<diag::DecayFit, 3> fits;
+  diag::BoxRule rule{};
+  double tracer_time = 0.0;                    // [s]
+};
+
+struct ElementRunResult {
+  std::vector<double> t, v_star, p_star;
+  diag::SeriesAnalysis v, p;
+  double dp_star = 0.0;
+  long steps = 0;
+  double revolutions = 0.0, wall_seconds = 0.0;
+  double particle_steps_per_s = 0.0, pairs_per_s = 0.0;
+  std::string stop_reason;
+  MixingResult mixing;
+};
+
+ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const geometry::ElementGeometry& g,
+                             const ElementRunOptions& o, const ElementRunControl& c);
+
+}  // namespace tsesim::sph
