@@ -60,7 +60,7 @@ tsesim_library(tsesim_sph sph/solver sph/scene sph/diagnostics)
 target_link_libraries(tsesim_sph PUBLIC tsesim_geometry)
 
 tsesim_library(tsesim_onedmodel onedmodel)
-target_link_libraries(tsesim_onedmodel PUBLIC tsesim_common SUNDIALS::cvode SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
+target_link_libraries(tsesim_onedmodel PUBLIC tsesim_common SUNDIALS::cvode SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense SUNDIALS::sunlinsolband SUNDIALS::sunmatrixband)
 
 tsesim_library(tsesim_calib calib)
 target_link_libraries(tsesim_calib PUBLIC tsesim_sph tsesim_onedmodel)

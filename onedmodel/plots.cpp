@@ -1,0 +1,80 @@
+// Gnuplot scripts of the run folder. The screw drawing is one coloured block per element: conveying
+// right-handed blue, left-handed red, kneading orange (flow-neutral kneading dark orange).
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "onedmodel/report.hpp"
+
+namespace tsesim::oned {
+
+namespace {
+
+const char* element_colour(const ElementSpec& e) {
+  if (e.hand == "left") return "#d62728";
+  if (e.type == "kneading") return e.ch.pressure_neutral ? "#b35806" : "#fdb863";
+  return "#4a90d9";
+}
+
+}  // namespace
+
+std::string profiles_plot_script(const Screw& screw, const std::vector<MixingProfile>& mixing) {
+  const double L = screw.length_m * 1e3;
+  std::string s = fmt::format(
+      "set datafile separator ','\nset key top left\nset grid\nset xrange [0:{:.4f}]\n"
+      "set multiplot layout 4,1 margins 0.08,0.92,0.06,0.97 spacing 0,0.03\n"
+      "set format x ''\n"
+      "set ylabel 'fill ratio'\nset yrange [0:1.05]\nset y2label 'pressure (bar)'\nset y2tics\nset ytics nomirror\n"
+      "plot 'profiles.csv' using 1:6 with steps lw 2 lc rgb '#1f77b4' title 'fill', "
+      "'' using 1:7 axes x1y2 with lines lw 2 lc rgb '#d62728' title 'pressure'\n"
+      "unset y2label\nunset y2tics\nset ytics mirror\nset autoscale y\n"
+      "set ylabel 'power (W/m)'\n"
+      "plot 'profiles.csv' using 1:9 with steps lw 2 lc rgb '#2ca02c' title 'power per length'\n",
+      L);
+  if (!mixing.empty()) {
+    s += "set ylabel 'mixedness 1 - S'\nset yrange [0:1]\nplot ";
+    for (std::size_t k = 0; k < mixing.size(); ++k)
+      s += fmt::format("{}'profiles.csv' using 1:(1-${}) with lines lw 2 title '{}'", k ? ", " : "", 10 + k, mixing[k].kind);
+    s += "\n";
+  } else {
+    s += "set ylabel 'mixedness'\nset yrange [0:1]\nset label 1 'no segregation exponents in the library' at graph 0.5,0.5 center\n"
+         "plot NaN notitle\nunset label 1\n";
+  }
+  s += "set format x '%g'\nset xlabel 'axial position from the feed port (mm)'\nset ylabel 'screw'\nset yrange [0:1]\n"
+       "unset ytics\nunset grid\n";
+  for (std::size_t e = 0; e < screw.elements.size(); ++e) {
+    const auto& pe = screw.elements[e];
+    const double a = pe.z_start_m * 1e3, b = a + pe.spec.length_m * 1e3;
+    s += fmt::format("set object {} rect from {:.4f},0.15 to {:.4f},0.85 fc rgb '{}' fs solid 0.9 border lc rgb 'black'\n",
+                     e + 1, a, b, element_colour(pe.spec));
+    s += fmt::format("set label {} '{}' at {:.4f},0.5 center rotate by 90 font 'Sans,8'\n", e + 1, pe.spec.name,
+                     0.5 * (a + b));
+  }
+  s += "plot NaN notitle\nunset multiplot\n";
+  return s;
+}
+
+std::string rtd_plot_script(double mean_s, double variance_s2) {
+  return fmt::format(
+      "set datafile separator ','\nset grid\nset key top right\n"
+      "set xlabel 'time after the tracer pulse at the feed (s)'\nset ylabel 'E(t) (1/s)'\n"
+      "set y2label 'F(t)'\nset y2range [0:1.05]\nset y2tics\nset ytics nomirror\n"
+      "set arrow 1 from {0:.6g}, graph 0 to {0:.6g}, graph 1 nohead dt 2 lc rgb 'black'\n"
+      "set title 'mean residence time {0:.4g} s, standard deviation {1:.4g} s'\n"
+      "plot 'rtd.csv' using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'E(t)', "
+      "'' using 1:3 axes x1y2 with lines lw 2 lc rgb '#ff7f0e' title 'F(t)'\n",
+      mean_s, std::sqrt(std::max(variance_s2, 0.0)));
+}
+
+std::string timeseries_plot_script() {
+  return "set datafile separator ','\nset grid\nset key top left\n"
+         "set multiplot layout 3,1 margins 0.1,0.95,0.08,0.97 spacing 0,0.04\nset format x ''\n"
+         "set ylabel 'flow (kg/h)'\n"
+         "plot 'timeseries.csv' using 1:2 with steps lw 2 title 'feed', '' using 1:4 with lines lw 2 title 'die outflow'\n"
+         "set ylabel 'hold-up (g)'\nplot 'timeseries.csv' using 1:5 with lines lw 2 lc rgb '#2ca02c' title 'hold-up'\n"
+         "set format x '%g'\nset xlabel 'time (s)'\nset ylabel 'die pressure (bar)'\n"
+         "plot 'timeseries.csv' using 1:8 with lines lw 2 lc rgb '#d62728' title 'die pressure'\n"
+         "unset multiplot\n";
+}
+
+}  // namespace tsesim::oned

@@ -1,0 +1,152 @@
+#include "onedmodel/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "common/plot.hpp"
+
+namespace tsesim::oned {
+
+using nlohmann::json;
+
+namespace {
+
+std::string profiles_csv(const Screw& screw, const SteadyProfiles& p, double density_kg_m3) {
+  std::string s = "z_mm,element,position,type,hand,fill,pressure_bar,throughput_kg_h,power_W_per_m";
+  for (const auto& m : p.mixing) s += ",segregation_" + m.kind.substr(2);
+  s += "\n";
+  const double rho_h = density_kg_m3 * 3600.0;
+  for (std::size_t i = 0; i < screw.cells(); ++i) {
+    const auto& e = screw.spec_of_cell(i);
+    s += fmt::format("{:.4f},{},{},{},{},{:.8f},{:.6g},{:.6g},{:.6g}", screw.z_mid(i) * 1e3, e.name,
+                     screw.element_of[i] + 1, e.type, e.hand, std::min(p.fill[i], 1.0), p.pressure_Pa[i] * 1e-5,
+                     p.throughput_m3_s[i] * rho_h, p.power_W_per_m[i]);
+    for (const auto& m : p.mixing) s += fmt::format(",{:.6g}", m.segregation[i]);
+    s += "\n";
+  }
+  return s;
+}
+
+std::string rtd_csv(const Rtd& r) {
+  std::string s = "t_s,E_per_s,F\n";
+  for (std::size_t k = 0; k < r.t_s.size(); ++k) s += fmt::format("{:.6g},{:.6g},{:.8f}\n", r.t_s[k], r.E_per_s[k], r.F[k]);
+  return s;
+}
+
+std::string timeseries_csv(const std::vector<Sample>& series) {
+  std::string s =
+      "t_s,feed_kg_h,speed_rpm,outflow_kg_h,holdup_g,fed_kg,discharged_kg,die_pressure_bar,filled_length_mm,imbalance\n";
+  for (const auto& x : series)
+    s += fmt::format("{:.6g},{:.6g},{:.6g},{:.6g},{:.8g},{:.8g},{:.8g},{:.6g},{:.4f},{:.3e}\n", x.t_s,
+                     x.feed_kg_s * 3600.0, x.speed_rev_s * 60.0, x.outflow_kg_s * 3600.0, x.holdup_kg * 1e3, x.fed_kg,
+                     x.discharged_kg, x.die_pressure_Pa * 1e-5, x.filled_length_m * 1e3, x.imbalance);
+  return s;
+}
+
+}  // namespace
+
+json summary_json(const RunOutcome& r) {
+  const auto& p = r.profiles;
+  const auto& op = r.model.operating_point();
+  const auto& screw = r.model.screw();
+  json zones = json::array();
+  for (const auto& z : r.analysis.zones)
+    zones.push_back({{"start_mm", z.start_m * 1e3},
+                     {"end_mm", z.end_m * 1e3},
+                     {"in_front_of", z.in_front_of},
+                     {"filled_length_mm", z.filled_length_m * 1e3}});
+  json mixing = json::object();
+  for (const auto& m : p.mixing)
+    mixing[m.kind] = {{"segregation_at_die", m.segregation.back()}, {"mixedness_at_die", 1.0 - m.segregation.back()}};
+  json analytic = json::array();
+  for (std::size_t e = 0; e < screw.elements.size(); ++e) {
+    const auto& s = r.analysis.elements[e];
+    analytic.push_back({{"element", screw.elements[e].spec.name},
+                        {"position", e + 1},
+                        {"power_W", p.power_per_element_W[e]},
+                        {"p_in_bar", s.p_in_Pa * 1e-5},
+                        {"p_out_bar", s.p_out_Pa * 1e-5},
+                        {"filled_length_mm", s.filled_length_m * 1e3},
+                        {"filled_length_integrated_mm", p.filled_length_m[e] * 1e3}});
+  }
+  const double max_p = *std::max_element(p.pressure_Pa.begin(), p.pressure_Pa.end());
+  return {
+      {"screw", r.config.name},
+      {"machine", screw.machine.name},
+      {"library", r.library.string()},
+      {"elements", screw.elements.size()},
+      {"cells", screw.cells()},
+      {"length_mm", screw.length_m * 1e3},
+      {"operating_point", {{"feed_kg_h", op.feed_kg_s * 3600.0}, {"speed_rpm", op.speed_rev_s * 60.0}}},
+      {"material",
+       {{"density_kg_m3", r.model.material().density_kg_m3},
+        {"viscosity", r.model.material().viscosity->describe()},
+        {"viscosity_used_Pa_s", r.model.viscosity()}}},
+      {"die", {{"type", r.config.die.type}, {"K_per_m3", r.config.die.K_per_m3}, {"given", r.config.die.geometry}}},
+      {"steady_state",
+       {{"reached_at_s", r.simulation.steady_at_s.empty() ? json(nullptr) : json(r.simulation.steady_at_s.back())},
+        {"max_imbalance", p.max_imbalance},
+        {"cvode_steps", r.simulation.steps}}},
+      {"throughput_kg_h", p.throughput_kg_s * 3600.0},
+      {"power_W", p.power_W},
+      {"specific_energy_kJ_per_kg", p.sme_J_per_kg * 1e-3},
+      {"specific_energy_kWh_per_kg", p.sme_J_per_kg / 3.6e6},
+      {"holdup_g", p.holdup_kg * 1e3},
+      {"die_pressure_bar", p.die_pressure_Pa * 1e-5},
+      {"max_pressure_bar", max_p * 1e-5},
+      {"filled_zones", zones},
+      {"rtd",
+       {{"mean_s", r.rtd.mean_s},
+        {"variance_s2", r.rtd.variance_s2},
+        {"std_s", std::sqrt(std::max(r.rtd.variance_s2, 0.0))},
+        {"holdup_over_throughput_s", p.mean_residence_s}}},
+      {"mixing", mixing},
+      {"mixing_not_computed", p.mixing_skipped},
+      // Pressures and filled lengths in closed form (exact for the model), beside the integrated cells.
+      {"per_element", analytic},
+  };
+}
+
+void write_report(RunFolder& folder, const RunOutcome& r) {
+  const auto& screw = r.model.screw();
+  folder.write_text("profiles.csv", profiles_csv(screw, r.profiles, r.model.material().density_kg_m3));
+  std::string elements = "element,position,type,hand,z_start_mm,z_end_mm\n";
+  for (std::size_t e = 0; e < screw.elements.size(); ++e) {
+    const auto& pe = screw.elements[e];
+    elements += fmt::format("{},{},{},{},{:.4f},{:.4f}\n", pe.spec.name, e + 1, pe.spec.type, pe.spec.hand,
+                            pe.z_start_m * 1e3, (pe.z_start_m + pe.spec.length_m) * 1e3);
+  }
+  folder.write_text("elements.csv", elements);
+  folder.write_text("rtd.csv", rtd_csv(r.rtd));
+  folder.write_text("timeseries.csv", timeseries_csv(r.simulation.series));
+  folder.write_json("summary.json", summary_json(r));
+  render_plot(folder, "profiles", profiles_plot_script(screw, r.profiles.mixing), 1200, 1100);
+  render_plot(folder, "rtd", rtd_plot_script(r.rtd.mean_s, r.rtd.variance_s2));
+  render_plot(folder, "timeseries", timeseries_plot_script(), 1000, 800);
+}
+
+std::string summary_table(const RunOutcome& r) {
+  const auto& p = r.profiles;
+  const auto& op = r.model.operating_point();
+  std::string s = fmt::format("{:<34}{}\n", "screw", r.config.name);
+  const auto row = [&s](const char* what, const std::string& value) { s += fmt::format("{:<34}{}\n", what, value); };
+  row("elements / cells", fmt::format("{} / {}", r.model.screw().elements.size(), r.model.screw().cells()));
+  row("feed / speed", fmt::format("{:.4g} kg/h at {:.4g} rpm", op.feed_kg_s * 3600.0, op.speed_rev_s * 60.0));
+  row("throughput at the die", fmt::format("{:.6g} kg/h", p.throughput_kg_s * 3600.0));
+  row("die pressure", fmt::format("{:.4g} bar", p.die_pressure_Pa * 1e-5));
+  row("screw power", fmt::format("{:.4g} W", p.power_W));
+  row("specific mechanical energy", fmt::format("{:.4g} kJ/kg ({:.4g} kWh/kg)", p.sme_J_per_kg * 1e-3, p.sme_J_per_kg / 3.6e6));
+  row("hold-up", fmt::format("{:.4g} g", p.holdup_kg * 1e3));
+  row("mean residence time", fmt::format("{:.4g} s (σ {:.4g} s)", r.rtd.mean_s, std::sqrt(std::max(r.rtd.variance_s2, 0.0))));
+  for (const auto& z : r.analysis.zones)
+    row("filled zone", fmt::format("{:.1f}-{:.1f} mm, {:.1f} mm in front of {}", z.start_m * 1e3, z.end_m * 1e3,
+                                   z.filled_length_m * 1e3, z.in_front_of));
+  for (const auto& m : p.mixing) row(("mixedness at die, " + m.kind).c_str(), fmt::format("{:.4f}", 1.0 - m.segregation.back()));
+  if (!r.simulation.steady_at_s.empty())
+    row("steady state reached at", fmt::format("{:.4g} s of process time", r.simulation.steady_at_s.back()));
+  return s;
+}
+
+}  // namespace tsesim::oned

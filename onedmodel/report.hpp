@@ -1,0 +1,38 @@
+#pragma once
+// The run folder of `tsesim run`: profiles.csv, rtd.csv, timeseries.csv, summary.json and the plots.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "common/output.hpp"
+#include "onedmodel/process_simulation.hpp"
+#include "onedmodel/profiles.hpp"
+#include "onedmodel/rtd.hpp"
+#include "onedmodel/screw_config.hpp"
+#include "onedmodel/steady_analysis.hpp"
+
+namespace tsesim::oned {
+
+struct RunOutcome {
+  const ScrewConfig& config;
+  std::filesystem::path library;
+  const FlowModel& model;  // at the final operating point
+  const SimulationResult& simulation;
+  const SteadyProfiles& profiles;
+  const SteadyAnalysis& analysis;
+  const Rtd& rtd;
+};
+
+nlohmann::json summary_json(const RunOutcome& r);
+// Writes the CSV files, summary.json and the plots (profiles.png, rtd.png, timeseries.png).
+void write_report(RunFolder& folder, const RunOutcome& r);
+// The terminal table.
+std::string summary_table(const RunOutcome& r);
+
+// Gnuplot scripts (plots.cpp); they read the CSV files write_report puts beside them.
+std::string profiles_plot_script(const Screw& screw, const std::vector<MixingProfile>& mixing);
+std::string rtd_plot_script(double mean_s, double variance_s2);
+std::string timeseries_plot_script();
+
+}  // namespace tsesim::oned

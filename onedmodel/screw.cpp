@@ -1,0 +1,72 @@
+#include "onedmodel/screw.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "common/config.hpp"
+
+namespace tsesim::oned {
+
+namespace {
+
+void place(Screw& s, const ElementSpec& spec, double cell_length_m) {
+  const auto n = static_cast<std::size_t>(std::max(2.0, std::ceil(spec.length_m / cell_length_m - 1e-9)));
+  PlacedElement e{spec, s.length_m, s.cells(), n};
+  const double dz = spec.length_m / static_cast<double>(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    s.z_start_m.push_back(s.length_m + static_cast<double>(k) * dz);
+    s.dz_m.push_back(dz);
+    s.volume_m3.push_back(spec.free_area_m2 * dz);
+    s.element_of.push_back(s.elements.size());
+  }
+  s.elements.push_back(std::move(e));
+  s.length_m += spec.length_m;
+  s.free_volume_m3 += spec.free_volume_m3;
+}
+
+std::string known_names(const ElementLibrary& lib) {
+  std::string names;
+  for (const auto& e : lib.elements) names += (names.empty() ? "" : ", ") + e.name;
+  return names;
+}
+
+}  // namespace
+
+Screw build_screw(const ScrewConfig& cfg, const ElementLibrary& lib) {
+  const auto lower = [](std::string t) {
+    std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return t;
+  };
+  // Machine configs spell the name "NANO16", file names and screw configurations "nano16".
+  if (lower(cfg.machine) != lower(lib.machine.name))
+    throw config::ConfigError(cfg.file.string(), "/machine",
+                              fmt::format("the machine of library {} (\"{}\"), got \"{}\"", lib.file.string(),
+                                          lib.machine.name, cfg.machine));
+  Screw s;
+  s.machine = lib.machine;
+  for (const auto& ref : cfg.elements) {
+    const ElementSpec* spec = lib.find(ref.name);
+    if (!spec)
+      throw config::ConfigError(cfg.file.string(), ref.pointer + "/element",
+                                fmt::format("an element of library {} ({}), got \"{}\"", lib.file.string(),
+                                            known_names(lib), ref.name));
+    place(s, *spec, cfg.numerics.cell_length_m);
+  }
+  return s;
+}
+
+Screw build_screw(const std::vector<std::string>& names, const ElementLibrary& lib, double cell_length_m) {
+  Screw s;
+  s.machine = lib.machine;
+  for (const auto& name : names) {
+    const ElementSpec* spec = lib.find(name);
+    if (!spec) throw InputError(fmt::format("library {} has no element \"{}\"", lib.file.string(), name));
+    place(s, *spec, cell_length_m);
+  }
+  return s;
+}
+
+}  // namespace tsesim::oned

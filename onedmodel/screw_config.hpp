@@ -1,0 +1,54 @@
+#pragma once
+// A screw configuration (configs/screws/*.json): the elements from feed to die, the operating point, the
+// material, the die and the numerics of the 1-D model.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "onedmodel/die.hpp"
+#include "onedmodel/viscosity.hpp"
+
+namespace tsesim::oned {
+
+struct OperatingPoint {
+  double feed_kg_s = 0.0;
+  double speed_rev_s = 0.0;
+};
+
+struct Material {
+  double density_kg_m3 = 0.0;
+  std::shared_ptr<const ViscosityLaw> viscosity;
+};
+
+struct Numerics {
+  double cell_length_m = 5e-3;  // target; every element gets at least two cells
+  // Physical melt compressibility (≈ 1/(1 GPa)): only lets a full cell hold pressure, p = (f - 1)/κ.
+  double compressibility_per_Pa = 1e-9;
+  double steady_tolerance = 1e-7;  // max cell mass imbalance / throughput that counts as steady
+};
+
+struct ElementRef {
+  std::string name;
+  std::string pointer;  // JSON pointer of the entry, for errors
+};
+
+struct ScrewConfig {
+  std::filesystem::path file;
+  std::string name;
+  std::string machine;
+  std::string library;  // as written, empty for the default configs/library/<machine>.json
+  std::vector<ElementRef> elements;  // expanded by count, feed to die
+  OperatingPoint op;
+  Material material;
+  Die die;
+  Numerics numerics;
+};
+
+ScrewConfig load_screw_config(const std::filesystem::path& path);
+
+// The library file to use: `override_path` if given, else the configuration's "library", else the shipped
+// configs/library/<machine>.json. A missing shipped library is an InputError that says how to pass one.
+std::filesystem::path library_path(const ScrewConfig& cfg, const std::string& override_path);
+
+}  // namespace tsesim::oned

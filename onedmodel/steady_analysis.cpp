@@ -1,0 +1,135 @@
+#include "onedmodel/steady_analysis.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "common/errors.hpp"
+
+namespace tsesim::oned {
+
+namespace {
+
+struct Line {
+  double capacity;  // a n D^3: what the element conveys without pressure (m^3/s)
+  double r;         // η/(g D^4): pressure gradient per unit missing throughput (Pa s/m^4)
+  double gradient(double q) const { return (capacity - q) * r; }
+};
+
+Line line_of(const FlowModel& m, const ElementSpec& e) {
+  const double D = m.screw().machine.bore_m;
+  return {e.ch.drag_number() * m.operating_point().speed_rev_s * D * D * D,
+          m.viscosity() / (e.ch.conductance_number() * D * D * D * D)};
+}
+
+std::vector<FilledZone> zones_of(const Screw& screw, const SteadyAnalysis& a, const FlowModel& model) {
+  std::vector<FilledZone> zones;
+  const std::size_t ne = screw.elements.size();
+  for (std::size_t e = 0; e < ne;) {
+    if (a.elements[e].filled_length_m <= 0.0) {
+      ++e;
+      continue;
+    }
+    const auto& first = screw.elements[e];
+    FilledZone z;
+    z.start_m = first.z_start_m + first.spec.length_m - a.elements[e].filled_length_m;
+    // The zone goes on while the pressure stays up at an element's outlet.
+    std::size_t last = e;
+    while (last + 1 < ne && a.elements[last].p_out_Pa > 0.0) ++last;
+    z.end_m = screw.elements[last].z_start_m + screw.elements[last].spec.length_m;
+    for (std::size_t k = e; k <= last && z.in_front_of.empty(); ++k)
+      if (line_of(model, screw.elements[k].spec).gradient(a.throughput_m3_s) < 0.0) {
+        z.in_front_of = fmt::format("{} #{}", screw.elements[k].spec.name, k + 1);
+        z.filled_length_m = screw.elements[k].z_start_m - z.start_m;
+      }
+    if (z.in_front_of.empty()) {
+      z.in_front_of = "die";
+      z.filled_length_m = z.end_m - z.start_m;
+    }
+    zones.push_back(z);
+    e = last + 1;
+  }
+  return zones;
+}
+
+}  // namespace
+
+SteadyAnalysis analyse_steady(const FlowModel& model) {
+  const auto& screw = model.screw();
+  SteadyAnalysis a;
+  const double q = model.feed_volume_rate();
+  a.throughput_m3_s = q;
+  a.die_pressure_Pa = model.die().K_per_m3 * model.viscosity() * q;
+  a.elements.resize(screw.elements.size());
+  double p = a.die_pressure_Pa;
+  for (std::size_t k = screw.elements.size(); k-- > 0;) {
+    const auto& e = screw.elements[k].spec;
+    const Line line = line_of(model, e);
+    const double g = line.gradient(q);
+    auto& s = a.elements[k];
+    s.p_out_Pa = p;
+    s.gradient_Pa_per_m = g;
+    if (p > 0.0 || g < 0.0) {
+      const double p_in = p - g * e.length_m;
+      s.filled_length_m = p_in >= 0.0 ? e.length_m : p / g;
+      p = std::max(p_in, 0.0);
+    }
+    if (s.filled_length_m < e.length_m) s.starved_fill = q / line.capacity;
+    s.p_in_Pa = p;
+  }
+  a.feed_port_pressure_Pa = p;
+  double built = 0.0;
+  for (const auto& placed : screw.elements)
+    built = std::max(0.0, built + line_of(model, placed.spec).gradient(q) * placed.spec.length_m);
+  a.max_die_pressure_Pa = built;
+  if (a.feasible()) {
+    a.zones = zones_of(screw, a, model);
+    return a;
+  }
+
+  const auto& op = model.operating_point();
+  const double rho = model.material().density_kg_m3;
+  std::string why;
+  // The tightest drag capacity among the conveying elements sets the feed limit of a starved screw.
+  double cap = std::numeric_limits<double>::infinity();
+  std::string tight;
+  for (const auto& placed : screw.elements) {
+    const Line line = line_of(model, placed.spec);
+    if (placed.spec.type == "conveying" && line.capacity > 0.0 && line.capacity < cap) {
+      cap = line.capacity;
+      tight = placed.spec.name;
+    }
+  }
+  if (q > cap) {
+    why = fmt::format("the feed {:.4g} kg/h is above what element {} conveys at {:.4g} rpm ({:.4g} kg/h = ρ A1 n D^3)",
+                      op.feed_kg_s * 3600.0, tight, op.speed_rev_s * 60.0, cap * rho * 3600.0);
+  } else if (a.die_pressure_Pa > a.max_die_pressure_Pa) {
+    why = fmt::format("the die needs {:.4g} bar at {:.4g} kg/h but the screw builds at most {:.4g} bar in front of it",
+                      a.die_pressure_Pa * 1e-5, op.feed_kg_s * 3600.0, a.max_die_pressure_Pa * 1e-5);
+  } else {
+    why = fmt::format("the restrictive elements need more pressure than the screw builds upstream of them at {:.4g} kg/h",
+                      op.feed_kg_s * 3600.0);
+  }
+  a.problem = fmt::format("{}; the screw would be full back to the feed port, which would need {:.4g} bar there", why,
+                          a.feed_port_pressure_Pa * 1e-5);
+  return a;
+}
+
+double SteadyAnalysis::pressure_at(const Screw& screw, double z_m) const {
+  for (std::size_t e = 0; e < screw.elements.size(); ++e) {
+    const double end = screw.elements[e].z_start_m + screw.elements[e].spec.length_m;
+    if (z_m <= end || e + 1 == screw.elements.size())
+      return std::max(0.0, elements[e].p_out_Pa - elements[e].gradient_Pa_per_m * (end - z_m));
+  }
+  return 0.0;
+}
+
+void require_feasible(const FlowModel& model, const SteadyAnalysis& a) {
+  if (a.feasible()) return;
+  const auto& op = model.operating_point();
+  throw InputError(fmt::format("impossible operating point (feed {:.4g} kg/h, {:.4g} rpm): {}", op.feed_kg_s * 3600.0,
+                               op.speed_rev_s * 60.0, a.problem));
+}
+
+}  // namespace tsesim::oned

@@ -1,0 +1,50 @@
+#pragma once
+// The steady state of the model per element in closed form, by marching from the die to the feed port:
+// in a full stretch the characteristic gives a constant gradient dp/dz = (a n D^3 - Vdot) η/(g D^4); where
+// the pressure reaches zero the filled zone ends and the screw upstream is starved with fill
+// Vdot/(a n D^3). It decides before any integration whether the operating point can exist, and it is the
+// exact answer the time integration is checked against.
+#include <string>
+#include <vector>
+
+#include "onedmodel/flow_model.hpp"
+
+namespace tsesim::oned {
+
+struct ElementState {
+  double p_in_Pa = 0.0, p_out_Pa = 0.0;
+  double filled_length_m = 0.0;  // the full part, at the element's downstream end
+  double starved_fill = 0.0;     // fill of the part that is not full (0 when all of it is full)
+  double gradient_Pa_per_m = 0.0;  // dp/dz where it is full
+};
+
+struct FilledZone {
+  double start_m = 0.0, end_m = 0.0;
+  std::string in_front_of;   // "<element> #<position>" or "die"
+  double filled_length_m = 0.0;  // from the zone's start to that element's inlet (or the die)
+};
+
+struct SteadyAnalysis {
+  std::vector<ElementState> elements;
+  double throughput_m3_s = 0.0;
+  double die_pressure_Pa = 0.0;       // K η Vdot, what the die needs
+  double feed_port_pressure_Pa = 0.0; // > 0: the filled zone would reach the feed port
+  double max_die_pressure_Pa = 0.0;   // the most the screw builds in front of the die at this throughput
+  bool feasible() const { return feed_port_pressure_Pa <= 0.0; }
+  // Why it cannot exist, with the numbers; empty when feasible.
+  std::string problem;
+  // The filled zones: contiguous full stretches, each named by the first element in it that cannot convey
+  // the throughput without pressure (or the die).
+  std::vector<FilledZone> zones;
+
+  // The pressure at axial position z (m from the feed port).
+  double pressure_at(const Screw& screw, double z_m) const;
+};
+
+// For the operating point set in `model`.
+SteadyAnalysis analyse_steady(const FlowModel& model);
+
+// Throws InputError("impossible operating point: ...") when the analysis says it cannot exist.
+void require_feasible(const FlowModel& model, const SteadyAnalysis& a);
+
+}  // namespace tsesim::oned

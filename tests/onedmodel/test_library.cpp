@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "common/config.hpp"
+#include "support.hpp"
+
+using namespace tsesim::oned;
+using tsesim::config::ConfigError;
+
+namespace {
+
+// Writes the test library with one substitution applied, so each case breaks exactly one thing.
+std::string variant(const std::string& from, const std::string& to) {
+  std::ifstream in(test::data_path("test_library.json"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  const auto path = std::filesystem::temp_directory_path() / "tsesim_test_library_variant.json";
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+void expect_error_at(const std::string& path, const std::string& pointer) {
+  try {
+    load_library(path);
+    FAIL() << "expected a ConfigError at " << pointer;
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.pointer(), pointer) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(ElementLibrary, LoadsTheTestLibraryInSIUnits) {
+  const auto& lib = test::test_library();
+  EXPECT_EQ(lib.machine.flights, 3);
+  EXPECT_DOUBLE_EQ(lib.machine.bore_m, 16.3095e-3);
+  const ElementSpec* k60 = lib.find("K60");
+  ASSERT_NE(k60, nullptr);
+  EXPECT_TRUE(k60->ch.pressure_neutral);
+  EXPECT_DOUBLE_EQ(k60->length_m, 28.8e-3);
+  EXPECT_NEAR(k60->free_volume_m3, 2589.178e-9, 1e-15);
+  // A flow-neutral element: no drag, pressure flow 1/A0 per unit Δp*.
+  EXPECT_EQ(k60->ch.drag_number(), 0.0);
+  EXPECT_DOUBLE_EQ(k60->ch.conductance_number(), 1.0 / 10000.0);
+  EXPECT_EQ(lib.find("C99"), nullptr);
+}
+
+TEST(ElementLibrary, LeftHandedTwinIsTheMirrorImage) {
+  const auto& lib = test::test_library();
+  const auto& rh = lib.find("C15")->ch;
+  const auto& lh = lib.find("C15-LH")->ch;
+  // Mirror z -> -z: Δp*_LH(V*) = -Δp*_RH(-V*), P*_LH(V*) = P*_RH(-V*), for any V*.
+  for (double v : {-0.1, 0.0, 0.03, 0.2}) {
+    EXPECT_NEAR(lh.pressure_number(v), -rh.pressure_number(-v), 1e-9);
+    EXPECT_NEAR(lh.power_number(v), rh.power_number(-v), 1e-9);
+  }
+  EXPECT_DOUBLE_EQ(lh.drag_number(), -rh.drag_number());
+  EXPECT_DOUBLE_EQ(lh.conductance_number(), rh.conductance_number());
+}
+
+TEST(ElementLibrary, RejectsALeftHandedElementWithRightHandedSigns) {
+  expect_error_at(variant("\"A1\": -0.09", "\"A1\": 0.09"), "/elements/5/characteristic/A1");
+}
+
+TEST(ElementLibrary, RejectsFreeVolumeThatIsNotAreaTimesLength) {
+  // Table 3.1's K60 with its listed 14.4 mm length.
+  expect_error_at(variant("\"length_mm\": 28.8", "\"length_mm\": 14.4"), "/elements/4/V_free_mm3");
+}
+
+TEST(ElementLibrary, RejectsUnknownKeysAndWrongSchema) {
+  expect_error_at(variant("\"A_free_mm2\"", "\"A_fre_mm2\": 1, \"A_free_mm2\""), "/elements/0/A_fre_mm2");
+  expect_error_at(variant("tsesim-element-library/1", "tsesim-element-library/0"), "/schema");
+  expect_error_at(variant("\"flow_neutral\": true", "\"flow_neutral\": false"), "/elements/4/characteristic/A1");
+}

@@ -1,0 +1,140 @@
+// Steady states from an empty screw, against the exact answers of the model.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "onedmodel/profiles.hpp"
+#include "onedmodel/steady_analysis.hpp"
+#include "support.hpp"
+
+using namespace tsesim::oned;
+
+namespace {
+
+constexpr double kSpeed = 150.0 / 60.0;  // rev/s
+
+struct Run {
+  Screw screw;
+  std::unique_ptr<ProcessSimulation> sim;
+  SimulationResult result;
+};
+
+std::unique_ptr<Run> run(const std::vector<std::string>& names, double feed_kg_h, const Die& die) {
+  auto r = std::make_unique<Run>();
+  r->screw = build_screw(names, test::test_library(), Numerics{}.cell_length_m);
+  r->sim = std::make_unique<ProcessSimulation>(r->screw, test::melt(), die, Numerics{});
+  r->result = r->sim->run({{{feed_kg_h / 3600.0, kSpeed}}});
+  return r;
+}
+
+// Feed, kneading block with a flow-neutral K60, a mixing zone closed by a left-handed element, discharge.
+std::vector<std::string> zoned_screw() {
+  return {"C20", "C20", "C20", "C15", "K30", "K60", "C20", "C20", "C15", "C15-LH", "C20", "C20", "C15", "C10"};
+}
+
+double nD3(const Machine& m) { return kSpeed * std::pow(m.bore_m, 3); }
+
+}  // namespace
+
+TEST(SteadyState, ThroughputIsTheSameInEveryCell) {
+  const auto r = run(zoned_screw(), 0.5, test::constant_die(1.27e10));
+  ASSERT_EQ(r->result.steady_at_s.size(), 1u);
+  const auto& model = r->sim->model();
+  std::vector<double> flow(r->screw.cells() + 1);
+  model.face_flows(r->result.fill.data(), flow.data());
+  const double q = 0.5 / 3600.0 / 1100.0;
+  for (double f : flow) EXPECT_NEAR(f / q, 1.0, 1e-6);
+  // ... and the zones really are there: pressure builds in front of K60 and the left-handed element.
+  const auto a = analyse_steady(model);
+  ASSERT_EQ(a.zones.size(), 3u);
+  EXPECT_EQ(a.zones[0].in_front_of, "K60 #6");
+  EXPECT_EQ(a.zones[1].in_front_of, "C15-LH #10");
+  EXPECT_EQ(a.zones[2].in_front_of, "die");
+}
+
+TEST(SteadyState, StarvedFillIsFeedOverDragCapacity) {
+  const auto r = run(zoned_screw(), 0.5, test::constant_die(1.27e10));
+  const double q = 0.5 / 3600.0 / 1100.0;
+  const auto& f = r->result.fill;
+  std::size_t checked = 0;
+  // Cells whose outflow face lies inside their own element, with no full cell next to them.
+  for (std::size_t i = 1; i + 1 < r->screw.cells(); ++i) {
+    if (r->screw.element_of[i] != r->screw.element_of[i + 1] || std::max({f[i - 1], f[i], f[i + 1]}) >= 1.0) continue;
+    const auto& e = r->screw.spec_of_cell(i);
+    EXPECT_NEAR(f[i], q / (e.ch.A1 * nD3(r->screw.machine)), 1e-6 * f[i]) << "cell " << i << " in " << e.name;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10u);
+}
+
+TEST(SteadyState, FilledElementBeforeTheDieSitsWhereScrewAndDieLinesCross) {
+  // Four C20 in front of a die. The last element is exactly full at the throughput where its pressure line
+  // A2 (η n L/D)(1 - V/(A1 n D^3)) meets the die line K η V.
+  const auto& c20 = *test::test_library().find("C20");
+  const Machine& m = test::test_library().machine;
+  const double K = 2e11, eta = 1000.0, L = c20.length_m, D = m.bore_m, n = kSpeed;
+  const double v_cross = (c20.ch.A2 * n * L / D) / (K + c20.ch.A2 * L / (c20.ch.A1 * std::pow(D, 4)));
+  const auto r = run(test::repeat("C20", 4), v_cross * 1100.0 * 3600.0, test::constant_die(K));
+  const auto& model = r->sim->model();
+  const double p_cross = K * eta * v_cross;
+  EXPECT_NEAR(model.die_pressure(r->result.fill.data()) / p_cross, 1.0, 1e-6);
+  EXPECT_NEAR(c20.ch.pressure_number(v_cross / (n * D * D * D)) * eta * n * L / D / p_cross, 1.0, 1e-12);
+
+  const auto a = analyse_steady(model);
+  ASSERT_EQ(a.zones.size(), 1u);
+  EXPECT_EQ(a.zones[0].in_front_of, "die");
+  EXPECT_NEAR(a.zones[0].filled_length_m, L, 1e-9 * L);
+  // The integrated state: the last element full, the one before it starved (to within one cell each).
+  const auto prof = evaluate_profiles(model, r->result.fill);
+  const double cell = r->screw.dz_m.back();
+  EXPECT_NEAR(prof.filled_length_m[3], L, cell + 1e-12);
+  EXPECT_LE(prof.filled_length_m[2], cell + 1e-12);
+  // Inside the full element the pressure follows the characteristic's gradient exactly.
+  const std::size_t last = r->screw.cells() - 1;
+  const double gradient = (c20.ch.A1 * n * D * D * D - v_cross) * eta / (c20.ch.A1 / c20.ch.A2 * std::pow(D, 4));
+  EXPECT_NEAR(prof.pressure_Pa[last] - prof.pressure_Pa[last - 1], gradient * cell, 1e-5 * gradient * cell);
+}
+
+TEST(SteadyState, IntegratedStateMatchesTheClosedForm) {
+  const auto r = run(zoned_screw(), 0.5, test::constant_die(1.27e10));
+  const auto& model = r->sim->model();
+  const auto a = analyse_steady(model);
+  EXPECT_NEAR(model.die_pressure(r->result.fill.data()) / a.die_pressure_Pa, 1.0, 1e-6);
+  const auto prof = evaluate_profiles(model, r->result.fill);
+  for (std::size_t e = 0; e < r->screw.elements.size(); ++e) {
+    const double cell = r->screw.dz_m[r->screw.elements[e].first_cell];
+    EXPECT_NEAR(prof.filled_length_m[e], a.elements[e].filled_length_m, cell + 1e-12) << "element " << e + 1;
+  }
+  // Cell by cell the pressure is the closed form's to within the pressure change over one cell (first-order
+  // finite volumes put a zone's ends to within a cell).
+  double worst = 0.0, steepest = 0.0;
+  for (std::size_t i = 0; i < r->screw.cells(); ++i) {
+    const double exact = a.pressure_at(r->screw, r->screw.z_mid(i));
+    worst = std::max(worst, std::abs(prof.pressure_Pa[i] - exact));
+    if (exact > 0.0 || prof.pressure_Pa[i] > 0.0)
+      steepest = std::max(steepest, std::abs(a.elements[r->screw.element_of[i]].gradient_Pa_per_m) * r->screw.dz_m[i]);
+  }
+  EXPECT_LT(worst, steepest);
+}
+
+TEST(SteadyState, MixednessFollowsRevolutionsInEachElement) {
+  // A starved screw of one element type: S at the die = exp(-k n τ), τ the mean residence time.
+  const auto r = run(test::repeat("C20", 6), 0.5, test::constant_die(0.0));
+  const auto prof = evaluate_profiles(r->sim->model(), r->result.fill);
+  ASSERT_EQ(prof.mixing.size(), 2u);
+  for (const auto& mix : prof.mixing) {
+    const double k = test::test_library().find("C20")->mixing.at(mix.kind);
+    EXPECT_NEAR(mix.segregation.back(), std::exp(-k * kSpeed * prof.mean_residence_s), 1e-12) << mix.kind;
+  }
+}
+
+TEST(SteadyState, StarvedPowerIsFillTimesFreeConveyingPower) {
+  const auto r = run(test::repeat("C20", 6), 0.5, test::constant_die(0.0));
+  const auto prof = evaluate_profiles(r->sim->model(), r->result.fill);
+  const auto& c20 = test::test_library().find("C20")->ch;
+  const double D = test::test_library().machine.bore_m, f = 0.5 / 3600.0 / 1100.0 / (c20.A1 * nD3(r->screw.machine));
+  const double expected = f * c20.B2 * (1.0 - c20.A1 / c20.B1) * 1000.0 * kSpeed * kSpeed * D * D;
+  EXPECT_NEAR(prof.power_W_per_m[3] / expected, 1.0, 1e-6);
+  EXPECT_NEAR(prof.sme_J_per_kg, prof.power_W / (0.5 / 3600.0), 1e-6 * prof.sme_J_per_kg);
+}
