@@ -45,6 +45,10 @@ ScrewProfile::ScrewProfile(const ProfileParams& p) : p_(p) {
                                     "Ra = {:.4g} mm: increase the centerline distance or reduce the screw diameter",
                                     alpha_ * 180.0 / pi, z, mm(a), mm(Ra)));
   wedge_ = pi / z;
+  for (int m = -2; m <= 2; ++m) {
+    sector_cos_[m + 2] = std::cos(2.0 * wedge_ * m);
+    sector_sin_[m + 2] = std::sin(2.0 * wedge_ * m);
+  }
   beta_ = alpha_ / 2.0 + 2.0 * psi;  // where the flank meets the root (C¹ there)
   const double Ri = a - Ra;
   if (!(Ri - e > 0.0))
@@ -69,10 +73,11 @@ ScrewProfile::ScrewProfile(const ProfileParams& p) : p_(p) {
 ScrewProfile::Fold ScrewProfile::fold(const Vec2& q) const {
   const double theta = std::atan2(q.y(), q.x());
   const double sector = 2.0 * wedge_;
-  const double rotation = sector * std::round(theta / sector);
-  const double u = theta - rotation;
-  const double mirror = u < 0.0 ? -1.0 : 1.0;
-  return {q.norm() * unit_at(std::abs(u)), std::abs(u), rotation, mirror};
+  const int m = static_cast<int>(std::lround(theta / sector));
+  const double c = sector_cos_[m + 2], s = sector_sin_[m + 2];
+  const Vec2 back(c * q.x() + s * q.y(), c * q.y() - s * q.x());  // q turned by −m·sector
+  const double mirror = back.y() < 0.0 ? -1.0 : 1.0;
+  return {Vec2(back.x(), mirror * back.y()), std::abs(theta - m * sector), c, s, mirror};
 }
 
 double ScrewProfile::radius_at(double theta) const {

@@ -64,16 +64,21 @@ class ScrewProfile {
   // Maps q into the wedge 0 ≤ θ ≤ π/z by the profile's symmetries; `unfold` maps wedge vectors back.
   struct Fold {
     Vec2 q;
-    double t;  // polar angle of q in the wedge
-    double rotation;
-    double mirror;
-    Vec2 unfold(const Vec2& v) const { return rotated(Vec2(v.x(), mirror * v.y()), rotation); }
+    double t;       // polar angle of q in the wedge
+    double c, s;    // cosine and sine of the sector rotation
+    double mirror;  // −1 where the wedge is the mirror image
+    Vec2 unfold(const Vec2& v) const {
+      const double y = mirror * v.y();
+      return {c * v.x() - s * y, s * v.x() + c * y};
+    }
   };
   Fold fold(const Vec2& q) const;
   double radius_in_wedge(double t) const;
 
   ProfileParams p_;
   double alpha_, beta_, wedge_;
+  // Cosines and sines of the sector rotations m·2π/z, m = −2..2 (no trigonometry per query for them).
+  double sector_cos_[5], sector_sin_[5];
   Arc tip_, flank_, root_;
 };
 
