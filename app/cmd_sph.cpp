@@ -1,5 +1,7 @@
 // tsesim sph SCENE.json: one SPH run of a scene file.
+#include <atomic>
 #include <csignal>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
@@ -7,6 +9,7 @@
 #include "common/config.hpp"
 #include "common/errors.hpp"
 #include "common/output.hpp"
+#include "common/parallel.hpp"
 #include "sph/scene/scene_run.hpp"
 
 namespace tsesim::app {
@@ -30,6 +33,7 @@ class SphCommand : public Command {
   }
 
   int run(const Context& ctx) override {
+    ensure_mpi();
     const auto path = config::resolve(scene_, "scenes");
     auto scene = sph::load_scene(path);
     if (vtk_) scene.output.vtk = true;
@@ -38,17 +42,20 @@ class SphCommand : public Command {
     if (resume_ && !std::filesystem::exists(dir / sph::kCheckpointFile))
       throw InputError("--resume: no " + (dir / sph::kCheckpointFile).string() + " to resume from");
 
-    RunFolder folder(dir, "sph", ctx.command_line);
+    // Only the output rank writes; the ranks agree on a stop at every step (run_scene).
+    std::optional<RunFolder> folder;
+    if (is_output_rank()) folder.emplace(dir, "sph", ctx.command_line);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     sph::RunControl control{&g_stop, stop_at_, resume_};
-    const auto outcome = sph::run_scene(scene, sim, folder, control);
+    const auto outcome = sph::run_scene(scene, sim, folder ? &*folder : nullptr, dir, control);
     if (!outcome.completed) {
       spdlog::warn("stopped at t = {:.6g} s; checkpoint in {}; continue with --resume -o {}", sim.time(),
                    (dir / sph::kCheckpointFile).string(), dir.string());
       return kExitInterrupted;
     }
-    folder.finish(scene.resolved, outcome.results);
+    if (!folder) return 0;
+    folder->finish(scene.resolved, outcome.results);
     spdlog::info("wrote {}", dir.string());
     return 0;
   }

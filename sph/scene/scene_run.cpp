@@ -46,7 +46,8 @@ std::string read_text(const std::filesystem::path& p) {
 
 }  // namespace
 
-RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder& folder, const RunControl& control) {
+RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder* folder, const std::filesystem::path& dir,
+                     const RunControl& control) {
   const long total = static_cast<long>(std::ceil(scene.duration / sim.dt() - 1e-9));
   const long k_out = every(scene.output.interval, sim.dt());
   const long k_vtk = every(scene.output.vtk_interval, sim.dt());
@@ -54,8 +55,8 @@ RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder& folder, con
 
   std::string series;
   if (control.resume) {
-    sim.load_checkpoint(folder.path(kCheckpointFile));
-    series = read_text(folder.path(kTimeSeriesFile));
+    sim.load_checkpoint(dir / kCheckpointFile);
+    series = read_text(dir / kTimeSeriesFile);
     spdlog::info("resumed at t = {:.6g} s (step {} of {})", sim.time(), sim.steps(), total);
   } else {
     series = header(scene.setup) + row(sim);
@@ -65,12 +66,14 @@ RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder& folder, con
   const std::size_t n = sim.particles().size();
 
   const auto write_vtk = [&] {
+    if (!folder) return;
     const std::string name = fmt::format("particles_{:06d}.vtp", sim.steps() / k_vtk);
-    folder.write_text(name, vtp_text(sim.particles()));
+    folder->write_text(name, vtp_text(sim.particles()));
   };
   const auto checkpoint = [&] {
-    sim.save_checkpoint(folder.path(kCheckpointFile));
-    folder.write_text(kTimeSeriesFile, series);
+    if (!folder) return;
+    sim.save_checkpoint(folder->path(kCheckpointFile));
+    folder->write_text(kTimeSeriesFile, series);
   };
   if (scene.output.vtk && !control.resume) write_vtk();
 
@@ -80,7 +83,7 @@ RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder& folder, con
   RunOutcome outcome;
   outcome.completed = true;
   while (sim.steps() < total) {
-    if ((control.stop && control.stop->load()) || sim.steps() == control.stop_at_step) {
+    if (sim.any_rank(control.stop && control.stop->load()) || sim.steps() == control.stop_at_step) {
       checkpoint();
       outcome.completed = false;
       break;
@@ -99,15 +102,15 @@ RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder& folder, con
   const double pairs = seconds > 0 ? (sim.pair_interactions() - pairs0) / seconds : 0.0;
   spdlog::info("{:.3e} particle-steps/s, {:.3e} pair interactions/s", psteps, pairs);
 
-  folder.write_text(kTimeSeriesFile, series);
-  if (scene.output.vtk) {
+  if (folder) folder->write_text(kTimeSeriesFile, series);
+  if (folder && scene.output.vtk) {
     std::vector<std::string> files;
     std::vector<double> times;
     for (long s = 0; s <= sim.steps(); s += k_vtk) {
       files.push_back(fmt::format("particles_{:06d}.vtp", s / k_vtk));
       times.push_back(static_cast<double>(s) * sim.dt());
     }
-    folder.write_text("particles.pvd", pvd_text(files, times));
+    folder->write_text("particles.pvd", pvd_text(files, times));
   }
   const Vec3 v = sim.mean_velocity();
   outcome.results = {{"completed", outcome.completed},
@@ -118,6 +121,7 @@ RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder& folder, con
                      {"mean_velocity_m_s", {v.x(), v.y(), v.z()}},
                      {"max_density_deviation", sim.max_density_deviation()},
                      {"wall_seconds", seconds},
+                     {"mpi_ranks", sim.ranks()},
                      {"particle_steps_per_s", psteps},
                      {"pair_interactions_per_s", pairs}};
   nlohmann::json walls = nlohmann::json::array();

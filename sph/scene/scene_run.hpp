@@ -24,7 +24,10 @@ struct RunOutcome {
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 inline constexpr const char* kTimeSeriesFile = "timeseries.csv";
 
-// `sim` must have been built from scene.setup. Throws UnstableRunError from the stability guard.
-RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder& folder, const RunControl& control);
+// `sim` must have been built from scene.setup. Every MPI rank runs this; only the output rank passes a
+// folder (the others pass nullptr and write nothing); all read a resumed checkpoint from `dir`. Throws
+// UnstableRunError from the stability guard.
+RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder* folder, const std::filesystem::path& dir,
+                     const RunControl& control);
 
 }  // namespace tsesim::sph

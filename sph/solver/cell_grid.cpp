@@ -11,13 +11,14 @@ namespace tsesim::sph {
 
 CellGrid::CellGrid(const Box& box, double support) : box_(box) {
   const auto len = box.length();
+  const int reach = kCellsPerSupport;
   for (int a = 0; a < 3; ++a) {
     if (!(len[a] > 0.0)) throw InputError(fmt::format("box: axis {} has no positive length", "xyz"[a]));
-    n_[a] = std::max(1, static_cast<int>(std::floor(len[a] / support)));
-    if (box.periodic[a] && n_[a] < 3)
+    n_[a] = std::max(1, static_cast<int>(std::floor(len[a] * reach / support)));
+    if (box.periodic[a] && n_[a] < 2 * reach + 1)
       throw InputError(fmt::format(
-          "box: periodic axis {} is {:.4g} m long; expected at least 3 kernel supports (3 x {:.4g} m)", "xyz"[a],
-          len[a], support));
+          "box: periodic axis {} is {:.4g} m long; expected at least 2.5 kernel supports (2.5 x {:.4g} m)",
+          "xyz"[a], len[a], support));
     inv_w_[a] = n_[a] / len[a];
   }
   start_.assign(cells() + 1, 0);
@@ -72,29 +73,45 @@ void CellGrid::sort(Particles& p) {
   p.label.swap(scratch_i_);
 }
 
-int CellGrid::neighbours(int cell, NeighbourCell* out) const {
+int CellGrid::neighbours(int cell, NeighbourRange* out) const {
   const int ix = cell % n_[0], iy = (cell / n_[0]) % n_[1], iz = cell / (n_[0] * n_[1]);
   const auto len = box_.length();
+  const int reach = kCellsPerSupport;
+  // Wraps index i on axis a; false when it falls off a non-periodic axis.
+  const auto wrap = [&](int a, int& i, double& shift) {
+    shift = 0.0;
+    if (i >= 0 && i < n_[a]) return true;
+    if (!box_.periodic[a]) return false;
+    // A neighbour across the lower edge is the image of a particle near the upper edge, and back.
+    shift = i < 0 ? -len[a] : len[a];
+    i = i < 0 ? i + n_[a] : i - n_[a];
+    return true;
+  };
   int k = 0;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        int j[3] = {ix + dx, iy + dy, iz + dz};
-        double shift[3] = {0, 0, 0};
-        bool valid = true;
-        for (int a = 0; a < 3; ++a) {
-          if (j[a] >= 0 && j[a] < n_[a]) continue;
-          if (!box_.periodic[a]) {
-            valid = false;
-            break;
-          }
-          // A neighbour across the lower edge is the image of a particle near the upper edge, and back.
-          shift[a] = j[a] < 0 ? -len[a] : len[a];
-          j[a] = j[a] < 0 ? j[a] + n_[a] : j[a] - n_[a];
+  for (int dz = -reach; dz <= reach; ++dz) {
+    int jz = iz + dz;
+    double sz;
+    if (!wrap(2, jz, sz)) continue;
+    for (int dy = -reach; dy <= reach; ++dy) {
+      int jy = iy + dy;
+      double sy;
+      if (!wrap(1, jy, sy)) continue;
+      const int row = (jz * n_[1] + jy) * n_[0];
+      for (int dx = -reach; dx <= reach; ++dx) {
+        int jx = ix + dx;
+        double sx;
+        if (!wrap(0, jx, sx)) continue;
+        const int c = row + jx;
+        // Consecutive cells of a row under the same shift merge into one range.
+        if (k > 0 && out[k - 1].end == start_[c] && out[k - 1].sx == sx && out[k - 1].sy == sy &&
+            out[k - 1].sz == sz && dx > -reach) {
+          out[k - 1].end = start_[c + 1];
+          continue;
         }
-        if (!valid) continue;
-        out[k++] = {(j[2] * n_[1] + j[1]) * n_[0] + j[0], shift[0], shift[1], shift[2]};
+        out[k++] = {start_[c], start_[c + 1], sx, sy, sz};
       }
+    }
+  }
   return k;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// Cell-linked neighbour search. Cells are at least the kernel support (2h) wide, so every neighbour of a
-// particle lies in the 27 cells around its own; particles are kept sorted by cell so that each cell is a
-// contiguous range of the arrays.
+// Cell-linked neighbour search. Cells are at least half the kernel support (h) wide, so every neighbour
+// of a particle lies in the 5 x 5 x 5 cells around its own (27 % of that volume is inside the support,
+// against 15 % for 3 x 3 x 3 cells of 2h). Particles are kept sorted by cell, x fastest, so the cells of
+// one row are one contiguous range of the arrays.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -11,25 +12,31 @@
 
 namespace tsesim::sph {
 
-struct NeighbourCell {
-  int cell;
+// Particles [begin, end) of the sorted arrays, all seen through the same periodic image shift.
+struct NeighbourRange {
+  int begin, end;
   double sx, sy, sz;  // image shift added to the neighbour's position across a periodic boundary
 };
+
+inline constexpr int kCellsPerSupport = 2;
+inline constexpr int kMaxNeighbourRanges = (2 * kCellsPerSupport + 1) * (2 * kCellsPerSupport + 1) * 3;
 
 class CellGrid {
  public:
   CellGrid() = default;
-  // Throws InputError when a periodic axis holds fewer than 3 cells (an image would be counted twice).
+  // Throws InputError when a periodic axis is shorter than 2.5 supports (an image would be counted twice).
   CellGrid(const Box& box, double support);
 
   int cells() const { return n_[0] * n_[1] * n_[2]; }
   const std::array<int, 3>& dims() const { return n_; }
   // Wraps periodic coordinates into the box, then sorts all particle arrays by cell.
   void sort(Particles& p);
+  // begin(cells()) is the particle count.
   int begin(int cell) const { return start_[cell]; }
   int end(int cell) const { return start_[cell + 1]; }
-  // The up to 27 cells around `cell` with their periodic shifts; returns how many were written.
-  int neighbours(int cell, NeighbourCell* out) const;
+  // The particle ranges of the cells around `cell` with their periodic shifts; returns how many were
+  // written (at most kMaxNeighbourRanges).
+  int neighbours(int cell, NeighbourRange* out) const;
 
  private:
   int cell_of(double x, double y, double z) const;

@@ -40,6 +40,17 @@ struct CubicSpline {
     }
     return 0.0;
   }
+  // w and f together for 0 < q < 2, one branch for the pair loop.
+  static void wf(double q, double& wq, double& fq) {
+    if (q < 1.0) {
+      wq = 1.0 - q * q * (1.5 - 0.75 * q);
+      fq = -3.0 + 2.25 * q;
+    } else {
+      const double t = 2.0 - q;
+      wq = 0.25 * t * t * t;
+      fq = -0.75 * t * t / q;
+    }
+  }
 };
 
 // Wendland C2 (Wendland 1995; Dehnen & Aly 2012 normalisation), support 2h.
@@ -56,6 +67,12 @@ struct WendlandC2 {
     if (q >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * q;
     return -5.0 * t * t * t;
+  }
+  static void wf(double q, double& wq, double& fq) {
+    const double t = 1.0 - 0.5 * q;
+    const double t3 = t * t * t;
+    wq = t3 * t * (2.0 * q + 1.0);
+    fq = -5.0 * t3;
   }
 };
 

@@ -26,16 +26,21 @@ void Simulation::evaluate_rates_with() {
   const double B = fl.sound_speed * fl.sound_speed * fl.density / fl.gamma;
   const double inv_rho0 = 1.0 / fl.density;
 
+  // Per-particle factors, so that the pair loop does no division: p/rho^2 and 1/rho.
+  double* pr = pr_.data();
+  double* inv_rho = inv_rho_.data();
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (long i = 0; i < n; ++i) {
     const double r = p.rhot[i] * inv_rho0;
     p.p[i] = B * (std::pow(r, fl.gamma) - 1.0) + fl.background_pressure;
+    inv_rho[i] = 1.0 / p.rhot[i];
+    pr[i] = p.p[i] * inv_rho[i] * inv_rho[i];
   }
 
   const double h = h_, inv_h = 1.0 / h, support2 = 4.0 * h * h;
   const double m = mass_;
   const double fscale = K::sigma / (h * h * h * h * h);
-  const double eta2 = 2.0 * fl.viscosity;
+  const double eta2 = 2.0 * fl.viscosity, m_eta2 = mass_ * eta2;
   const double inv_w_dx = 1.0 / K::w(1.0 / nm.h_over_dx);
   const double eps_neg = nm.ap_eps_negative, eps_pos = nm.ap_eps_positive;
   const int ap_n = nm.ap_exponent;
@@ -44,7 +49,7 @@ void Simulation::evaluate_rates_with() {
   const double r0 = nm.repulsion_r0_over_dx * nm.dx;
   const double rep_scale = fl.sound_speed * fl.sound_speed / h;
   const double t = t_;
-  const int cells = grid_.cells();
+  const int cell_first = ranks_.own_cells(grid_).first, cell_last = ranks_.own_cells(grid_).second;
   std::fill(wall_scratch_.begin(), wall_scratch_.end(), 0.0);
   std::array<Vec3, kMaxWalls> spin, axis_point, axis_dir;
   for (std::size_t w = 0; w < nwall; ++w) {
@@ -58,43 +63,46 @@ void Simulation::evaluate_rates_with() {
 #pragma omp parallel reduction(+ : pairs, inside) num_threads(threads_)
   {
     double* wacc = wall_scratch_.data() + static_cast<std::size_t>(omp_get_thread_num()) * nwall * 4;
-    NeighbourCell nb[27];
+    NeighbourRange nb[kMaxNeighbourRanges];
 #pragma omp for schedule(static)
-    for (int c = 0; c < cells; ++c) {
+    for (int c = cell_first; c < cell_last; ++c) {
+      if (grid_.begin(c) == grid_.end(c)) continue;
       const int nn = grid_.neighbours(c, nb);
       for (int i = grid_.begin(c); i < grid_.end(c); ++i) {
         const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
         const double vxi = p.vtx[i], vyi = p.vty[i], vzi = p.vtz[i];
-        const double rhoi = p.rhot[i], pi = p.p[i];
-        const double pri = pi / (rhoi * rhoi);
-        const double ri = pi < 0.0 ? eps_neg * -pri : 0.0;
+        const double rhoi = p.rhot[i], pi = p.p[i], inv_rhoi = inv_rho[i];
+        const double pri = pr[i];
+        const double ri = pri < 0.0 ? eps_neg * -pri : 0.0;
         double drho = 0, ax = 0, ay = 0, az = 0;
         long count = 0;
         for (int k = 0; k < nn; ++k) {
           const double ox = xi - nb[k].sx, oy = yi - nb[k].sy, oz = zi - nb[k].sz;
-          const int jend = grid_.end(nb[k].cell);
-          for (int j = grid_.begin(nb[k].cell); j < jend; ++j) {
+          const int jend = nb[k].end;
+          for (int j = nb[k].begin; j < jend; ++j) {
             const double dx = ox - p.x[j], dy = oy - p.y[j], dz = oz - p.z[j];
             const double r2 = dx * dx + dy * dy + dz * dz;
             if (r2 >= support2 || j == i) continue;
             ++count;
             const double q = std::sqrt(r2) * inv_h;
-            const double F = fscale * K::f(q);
+            double wq, fq;
+            K::wf(q, wq, fq);
+            const double F = fscale * fq;
             const double dvx = vxi - p.vtx[j], dvy = vyi - p.vty[j], dvz = vzi - p.vtz[j];
             drho += m * (dvx * dx + dvy * dy + dvz * dz) * F;
-            const double rhoj = p.rhot[j], pj = p.p[j];
-            const double prj = pj / (rhoj * rhoj);
+            const double prj = pr[j];
             // Artificial pressure (Monaghan 2000): R (W(r)/W(dx))^n against particle clumping.
             double R;
-            if (pi >= 0.0 && pj >= 0.0) {
+            if (pri >= 0.0 && prj >= 0.0) {
               R = eps_pos * (pri + prj);
             } else {
-              R = ri + (pj < 0.0 ? eps_neg * -prj : 0.0);
+              R = ri + (prj < 0.0 ? eps_neg * -prj : 0.0);
             }
-            double fab = K::w(q) * inv_w_dx, fn = 1.0;
-            for (int e = 0; e < ap_n; ++e) fn *= fab;
+            const double fab = wq * inv_w_dx;
+            double fn = fab;
+            for (int e = 1; e < ap_n; ++e) fn *= fab;
             const double cp = -m * (pri + prj + R * fn) * F;
-            const double cv = m * eta2 / (rhoi * rhoj) * F;
+            const double cv = m_eta2 * inv_rhoi * inv_rho[j] * F;
             ax += cp * dx + cv * dvx;
             ay += cp * dy + cv * dvy;
             az += cp * dz + cv * dvz;
@@ -146,8 +154,11 @@ void Simulation::evaluate_rates_with() {
       }
     }
   }
-  pairs_ += pairs;
-  inside_solid_ = inside;
+  ranks_.gather_rates(grid_, p);
+  double counters[2] = {pairs, static_cast<double>(inside)};
+  ranks_.sum(counters, 2);
+  pairs_ += counters[0];
+  inside_solid_ = static_cast<long>(counters[1]);
   const int threads = static_cast<int>(wall_scratch_.size() / std::max<std::size_t>(1, nwall * 4));
   for (std::size_t w = 0; w < nwall; ++w) {
     Vec3 f = Vec3::Zero();
@@ -157,8 +168,10 @@ void Simulation::evaluate_rates_with() {
       f += Vec3(acc[0], acc[1], acc[2]);
       tq += acc[3];
     }
-    wall_force_[w] = f;
-    wall_torque_[w] = tq;
+    double sums[4] = {f.x(), f.y(), f.z(), tq};
+    ranks_.sum(sums, 4);
+    wall_force_[w] = Vec3(sums[0], sums[1], sums[2]);
+    wall_torque_[w] = sums[3];
   }
 }
 

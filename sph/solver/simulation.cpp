@@ -78,6 +78,8 @@ Simulation::Simulation(Setup setup)
   threads_ = static_cast<int>(std::clamp<std::size_t>(n / kParticlesPerThread, 1, omp_get_max_threads()));
   wall_scratch_.assign(static_cast<std::size_t>(threads_) * s_.walls.size() * 4, 0.0);
 
+  pr_.assign(n, 0.0);
+  inv_rho_.assign(n, 0.0);
   p_.vtx = p_.vx;
   p_.vty = p_.vy;
   p_.vtz = p_.vz;

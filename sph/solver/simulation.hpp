@@ -14,6 +14,7 @@
 #include "sph/solver/box.hpp"
 #include "sph/solver/cell_grid.hpp"
 #include "sph/solver/particles.hpp"
+#include "sph/solver/rank_split.hpp"
 #include "sph/solver/settings.hpp"
 #include "sph/solver/wall_table.hpp"
 
@@ -60,6 +61,11 @@ class Simulation {
   double mass() const { return mass_; }
   const Setup& setup() const { return s_; }
   const Particles& particles() const { return p_; }
+  int ranks() const { return ranks_.ranks(); }
+  // A stop request (signal) seen by any rank, so that all ranks stop at the same step.
+  bool any_rank(bool flag) const { return ranks_.any(flag); }
+  // Tracer labels may be set at any time: they ride with the particles and never act on the flow.
+  std::vector<std::int32_t>& labels() { return p_.label; }
 
   // Force [N] and torque about the wall's axis [N m] that the fluid exerts on wall k, at time().
   const Vec3& wall_force(std::size_t k) const { return wall_force_[k]; }
@@ -87,6 +93,7 @@ class Simulation {
   Particles& p_;
   CellGrid grid_;
   WallTable table_;
+  RankSplit ranks_;
   double h_, mass_, dt_, t_ = 0.0;
   long step_ = 0;
   int threads_ = 1;
@@ -96,6 +103,7 @@ class Simulation {
   std::vector<Vec3> wall_force_;
   std::vector<double> wall_torque_;
   std::vector<double> wall_scratch_;  // per-thread force and torque sums
+  std::vector<double> pr_, inv_rho_;  // p/rho^2 and 1/rho of the current evaluation
 };
 
 }  // namespace tsesim::sph

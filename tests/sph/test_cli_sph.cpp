@@ -1,6 +1,7 @@
 // tsesim sph and tsesim validate as a user runs them: exit codes, files, resume.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,8 +13,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args, const fs::path& out = {}) {
-  std::string cmd = std::string(TSESIM_BINARY) + " -q " + args;
+int run(const std::string& args, const fs::path& out = {}, const std::string& launcher = "") {
+  std::string cmd = launcher + std::string(TSESIM_BINARY) + " -q " + args;
   if (!out.empty()) cmd += " > " + out.string();
   cmd += " 2>/dev/null";
   const int status = std::system(cmd.c_str());
@@ -60,6 +61,47 @@ TEST(CliSph, BadSceneIsAnInputErrorAndWritesNothing) {
   std::ofstream(base / "bad.json") << scene.dump();
   EXPECT_EQ(run("sph " + (base / "bad.json").string() + " -o " + (base / "out").string()), 2);
   EXPECT_FALSE(fs::exists(base / "out"));
+  fs::remove_all(base);
+}
+
+std::vector<std::vector<double>> csv_rows(const fs::path& p) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(read(p));
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(CliSph, TwoMpiRanksGiveTheOneRankAnswer) {
+  const fs::path base = fs::temp_directory_path() / "tsesim_cli_sph_mpi";
+  fs::remove_all(base);
+  const std::string args = "sph " + kScene + " --stop-at-step 300 -o ";
+  ASSERT_EQ(run(args + (base / "one").string()), 130);
+  ASSERT_EQ(run(args + (base / "two").string(), {},
+                "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 -x "
+                "OMP_NUM_THREADS=1 "),
+            130);
+  const auto one = csv_rows(base / "one" / "timeseries.csv");
+  const auto two = csv_rows(base / "two" / "timeseries.csv");
+  ASSERT_EQ(one.size(), two.size());
+  ASSERT_GT(one.size(), 5u);
+  for (std::size_t r = 0; r < one.size(); ++r) {
+    ASSERT_EQ(one[r].size(), two[r].size());
+    // Time, step, mean velocity, density, kinetic energy: the same particle rates, so the same bits.
+    for (std::size_t c = 0; c < 7; ++c) EXPECT_EQ(one[r][c], two[r][c]) << "row " << r << " column " << c;
+    // Wall forces and torques: the same terms summed in another order.
+    double scale = 0.0;
+    for (std::size_t c = 7; c < one[r].size(); ++c) scale = std::max(scale, std::abs(one[r][c]));
+    for (std::size_t c = 7; c < one[r].size(); ++c)
+      EXPECT_NEAR(one[r][c], two[r][c], 1e-12 * scale) << "row " << r << " column " << c;
+  }
   fs::remove_all(base);
 }
 

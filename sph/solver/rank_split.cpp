@@ -1,0 +1,68 @@
+#include "sph/solver/rank_split.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+
+#include "common/parallel.hpp"
+
+namespace tsesim::sph {
+
+RankSplit::RankSplit() : ranks_(mpi_size()), rank_(mpi_rank()), counts_(ranks_), displs_(ranks_) {}
+
+std::pair<int, int> RankSplit::cells_of(const CellGrid& grid, int rank) const {
+  if (ranks_ == 1) return {0, grid.cells()};
+  const long n = grid.begin(grid.cells());
+  // The first cell whose particles start at or beyond rank r's share of the particles.
+  const auto boundary = [&](int r) {
+    if (r >= ranks_) return grid.cells();
+    const long target = n * r / ranks_;
+    int lo = 0, hi = grid.cells();
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      if (grid.begin(mid) < target) lo = mid + 1; else hi = mid;
+    }
+    return lo;
+  };
+  return {boundary(rank), boundary(rank + 1)};
+}
+
+void RankSplit::gather_rates(const CellGrid& grid, Particles& p) {
+  if (ranks_ == 1) return;
+  const std::size_t n = p.size();
+  buffer_.resize(4 * n);
+  for (int r = 0; r < ranks_; ++r) {
+    const auto [c0, c1] = cells_of(grid, r);
+    displs_[r] = 4 * grid.begin(c0);
+    counts_[r] = 4 * (grid.begin(c1) - grid.begin(c0));
+  }
+  const auto [c0, c1] = own_cells(grid);
+  for (int i = grid.begin(c0); i < grid.begin(c1); ++i) {
+    buffer_[4 * i] = p.drho[i];
+    buffer_[4 * i + 1] = p.ax[i];
+    buffer_[4 * i + 2] = p.ay[i];
+    buffer_[4 * i + 3] = p.az[i];
+  }
+  MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, buffer_.data(), counts_.data(), displs_.data(), MPI_DOUBLE,
+                 MPI_COMM_WORLD);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.drho[i] = buffer_[4 * i];
+    p.ax[i] = buffer_[4 * i + 1];
+    p.ay[i] = buffer_[4 * i + 2];
+    p.az[i] = buffer_[4 * i + 3];
+  }
+}
+
+bool RankSplit::any(bool flag) const {
+  if (ranks_ == 1) return flag;
+  int v = flag ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return v != 0;
+}
+
+void RankSplit::sum(double* data, int n) const {
+  if (ranks_ == 1) return;
+  MPI_Allreduce(MPI_IN_PLACE, data, n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+}
+
+}  // namespace tsesim::sph
