@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tsesim::geometry {
 
@@ -78,25 +79,34 @@ WallSample HelicalScrewWall::sample(const Vec3& x, double t) const {
     const Vec3 n(n2.x(), n2.y(), -twist_ * (n2.y() * q.x() - n2.x() * q.y()));
     return Vec3(n.normalized());
   };
-  if (bound > accurate_) {
+  const auto far_field = [&](double lower) {
     const Vec3 n = surface_normal(rotated(h0.normal, theta0));
-    return {sign * bound, n, velocity_at(x - sign * bound * n)};
-  }
+    return WallSample{sign * lower, n, velocity_at(x - sign * lower * n)};
+  };
+  if (bound > accurate_) return far_field(bound);
 
   // Near the wall: g(dz*) ≤ g(0) = |d2(0)| and g(dz) ≥ |dz| bound |dz*| by |d2(0)|; for c < 1 the Lipschitz
   // bound tightens that to 2c|d2(0)|/(1 + c²).
   const double d0 = std::abs(h0.distance);
   const double half = c < 1.0 ? 2.0 * c * d0 / (1.0 + c * c) : d0;
-  const auto g = [&](double dz) { return std::hypot(section(dz).distance, dz); };
   double dz_best = 0.0;
   if (half > 0.0) {
     const double step = 2.0 * half / kScanIntervals;
-    double g_best = d0;
+    double g_best = d0, d2_prev = 0.0, lower = std::numeric_limits<double>::infinity();
     for (int i = 0; i <= kScanIntervals; ++i) {
       const double dz = -half + i * step;
-      const double gi = g(dz);
+      const double d2 = std::abs(section(dz).distance), gi = std::hypot(d2, dz);
       if (gi < g_best) g_best = gi, dz_best = dz;
+      // Between two samples d2 ≥ (d2_a + d2_b − c·step)/2 (Lipschitz), and |dz| ≥ its value nearer to 0.
+      if (i > 0) {
+        const double dz_near = dz - step < 0.0 && dz > 0.0 ? 0.0 : std::min(std::abs(dz), std::abs(dz - step));
+        lower = std::min(lower, std::hypot(std::max(0.0, 0.5 * (d2 + d2_prev - c * step)), dz_near));
+      }
+      d2_prev = d2;
     }
+    // The whole bracket is provably farther than accurate_within(): a lower bound will do.
+    if (lower > accurate_) return far_field(lower);
+    const auto g = [&](double z_off) { return std::hypot(section(z_off).distance, z_off); };
     // Near the minimum g is flat, so dz is found to about sqrt(ε)·g at best; 1e-7·g keeps the normal
     // (x − p)/|x − p| right to ~1e-7 and the distance to far below that.
     dz_best = brent_minimum(g, std::max(-half, dz_best - step), std::min(half, dz_best + step), dz_best, g_best,
