@@ -70,7 +70,7 @@ std::string timeseries_plot_script() {
   return "set datafile separator ','\nset grid\nset key top left\n"
          "set multiplot layout 3,1 margins 0.1,0.95,0.08,0.97 spacing 0,0.04\nset format x ''\n"
          "set ylabel 'flow (kg/h)'\n"
-         "plot 'timeseries.csv' using 1:2 with steps lw 2 title 'feed', '' using 1:4 with lines lw 2 title 'die outflow'\n"
+         "plot 'timeseries.csv' using 1:2 with fsteps lw 2 title 'feed', '' using 1:4 with lines lw 2 title 'die outflow'\n"
          "set ylabel 'hold-up (g)'\nplot 'timeseries.csv' using 1:5 with lines lw 2 lc rgb '#2ca02c' title 'hold-up'\n"
          "set format x '%g'\nset xlabel 'time (s)'\nset ylabel 'die pressure (bar)'\n"
          "plot 'timeseries.csv' using 1:8 with lines lw 2 lc rgb '#d62728' title 'die pressure'\n"

@@ -60,7 +60,7 @@ Rtd residence_time_distribution(const FlowModel& model, const std::vector<double
   r.variance_s2 = -2.0 * out_rate * c[n - 1] / r.recovered - r.mean_s * r.mean_s;
 
   CvodeIntegrator cv(
-      n, [&M](double, const double* u, double* du) { M.apply(u, du); }, 1e-8, std::vector<double>(n, 1e-12), 1);
+      n, [&M](double, const double* u, double* du) { M.apply(u, du); }, 1e-10, std::vector<double>(n, 1e-12), 1);
   cv.reset(0.0, u0.data());
   const double t_end = r.mean_s + 10.0 * std::sqrt(std::max(r.variance_s2, 0.0));
   for (int k = 0; k <= samples; ++k) {
