@@ -23,7 +23,7 @@ TimeStepLimits time_step_limits(const Fluid& f, const Numerics& n, const Vec3& b
 
 namespace {
 
-void validate(const Setup& s) {
+Setup&& validated(Setup&& s) {
   const auto positive = [](double v, const char* what) {
     if (!(v > 0.0) || !std::isfinite(v)) throw InputError(fmt::format("{}: expected a positive number, got {}", what, v));
   };
@@ -46,18 +46,18 @@ void validate(const Setup& s) {
     if (w->accurate_within() < support)
       throw InputError(fmt::format("wall {}: its distance is exact only within {:.4g} m, the kernel needs {:.4g} m",
                                    w->name(), w->accurate_within(), support));
+  return std::move(s);
 }
 
 }  // namespace
 
 Simulation::Simulation(Setup setup)
-    : s_(std::move(setup)),
+    : s_(validated(std::move(setup))),
       p_(s_.particles),
       grid_(s_.box, 2.0 * s_.numerics.h_over_dx * s_.numerics.dx),
       table_(s_.numerics.kernel, s_.numerics.h_over_dx * s_.numerics.dx, s_.numerics.wall_beta_max),
       h_(s_.numerics.h_over_dx * s_.numerics.dx),
       mass_(s_.fluid.density * std::pow(s_.numerics.dx, 3)) {
-  validate(s_);
   const auto limits = time_step_limits(s_.fluid, s_.numerics, s_.body_force);
   if (s_.numerics.fixed_dt > 0.0) {
     if (s_.numerics.fixed_dt > limits.smallest())

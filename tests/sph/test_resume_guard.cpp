@@ -124,9 +124,9 @@ TEST(SimulationSetup, RejectsATimeStepAboveTheLimits) {
   EXPECT_THROW(Simulation sim(std::move(s)), InputError);
 }
 
-TEST(SimulationSetup, RejectsAPeriodicAxisShorterThanThreeSupports) {
+TEST(SimulationSetup, RejectsAPeriodicAxisShorterThanTwoAndAHalfSupports) {
   auto s = channel();
-  s.box.hi.z() = 6e-4;
+  s.box.hi.z() = 5e-4;  // 2.08 supports of 2h = 2.4e-4 m
   s.particles = fill_lattice(s.box, s.numerics.dx, fluid_side_of(s.walls));
   EXPECT_THROW(Simulation sim(std::move(s)), InputError);
 }

@@ -7,8 +7,10 @@
 namespace tsesim::sph {
 namespace {
 
-std::vector<ValidationResult> run(const std::string& name, int resolution, double viscous_times) {
+std::vector<ValidationResult> run(const std::string& name, int resolution, double viscous_times,
+                                  KernelKind kernel = KernelKind::cubic_spline) {
   ValidationOptions opt;
+  opt.kernel = kernel;
   opt.resolution = resolution;
   opt.viscous_times = viscous_times;
   auto r = run_validation(name, opt);
@@ -22,6 +24,14 @@ TEST(Validation, PlanePoiseuille16Across) {
   const auto r = run("poiseuille", 16, 1.0);
   ASSERT_EQ(r.size(), 2u);
   EXPECT_LT(r[0].rel_error, 0.01) << "mean velocity";
+  EXPECT_LT(r[1].rel_error, 0.02) << "profile L2";
+}
+
+// Wendland C2 is the option; at the thesis' h = 1.2 dx it has fewer effective neighbours than the cubic
+// spline (measured 1.1 % on the mean), so it is held to 2 % here.
+TEST(Validation, PlanePoiseuilleWendland) {
+  const auto r = run("poiseuille", 16, 1.0, KernelKind::wendland_c2);
+  EXPECT_LT(r[0].rel_error, 0.02) << "mean velocity";
   EXPECT_LT(r[1].rel_error, 0.02) << "profile L2";
 }
 
