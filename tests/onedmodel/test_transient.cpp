@@ -70,3 +70,16 @@ TEST(Transient, ImpossibleOperatingPointsAreReportedWithNumbers) {
     EXPECT_NE(std::string(e.what()).find("the die needs"), std::string::npos) << e.what();
   }
 }
+
+TEST(Transient, StartsFromAGivenState) {
+  const Screw screw = build_screw(screw_names(), test::test_library(), Numerics{}.cell_length_m);
+  ProcessSimulation sim(screw, test::melt(), test::constant_die(1.27e10), Numerics{});
+  const auto first = sim.run({{{0.5 / 3600.0, 2.5}}});
+  // From its own steady state the screw is steady at once and stays where it was.
+  const auto again = sim.run({{{0.5 / 3600.0, 2.5}}}, first.fill);
+  ASSERT_EQ(again.steady_at_s.size(), 1u);
+  EXPECT_LE(again.series.size(), 3u);
+  // It was steady to 1e-7 of the throughput per cell, which bounds the drift over one sample.
+  EXPECT_NEAR(again.series.back().holdup_kg / first.series.back().holdup_kg, 1.0, 1e-7);
+  EXPECT_THROW(sim.run({{{0.5 / 3600.0, 2.5}}}, std::vector<double>(3, 0.5)), tsesim::InputError);
+}
