@@ -69,7 +69,9 @@ SimulationResult ProcessSimulation::run(const std::vector<Phase>& phases, std::v
   // mass conservation can be checked against what was fed).
   std::vector<double> y = std::move(initial_fill);
   y.push_back(0.0);
-  const std::vector<double> atol(n + 1, 1e-12);
+  // Absolute accuracy 1e-8 of fill (10 Pa of pressure at κ = 1e-9/Pa). Far tighter values made CVODE resolve
+  // the first 1e-12 of melt creeping into every empty cell: 5700 instead of 3600 steps for the benchmark screw.
+  const std::vector<double> atol(n + 1, 1e-8);
   CvodeIntegrator cv(
       n + 1,
       [this, n, &screw](double, const double* s, double* ds) {
