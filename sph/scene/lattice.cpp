@@ -57,6 +57,13 @@ Particles fill_rings(double r1, double r2, double z0, double length, double dx) 
   return p;
 }
 
+void label_slabs(Particles& p, const Box& box, int axis, int slabs) {
+  const std::vector<double>& c = axis == 0 ? p.x : axis == 1 ? p.y : p.z;
+  const double lo = box.lo[axis], width = box.length()[axis] / slabs;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.label[i] = std::clamp(static_cast<int>(std::floor((c[i] - lo) / width)), 0, slabs - 1);
+}
+
 FluidPredicate fluid_side_of(const geometry::WallSet& walls, double min_distance) {
   return [walls, min_distance](const Eigen::Vector3d& x) {
     for (const auto& w : walls)

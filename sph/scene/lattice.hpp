@@ -20,6 +20,9 @@ Particles fill_lattice(const Box& box, double dx, const FluidPredicate& in_fluid
 // particle then starts dx/2 or more from both walls, as on a plane wall, which a cubic lattice cannot do.
 Particles fill_rings(double r1, double r2, double z0, double length, double dx);
 
+// Tracer labels 0 .. slabs-1 by equal slabs of the box along `axis` (0 x, 1 y, 2 z), for mixing studies.
+void label_slabs(Particles& p, const Box& box, int axis, int slabs);
+
 // The fluid is where every wall's signed distance at t = 0 is at least `min_distance`.
 FluidPredicate fluid_side_of(const geometry::WallSet& walls, double min_distance = 0.0);
 

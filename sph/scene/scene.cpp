@@ -109,6 +109,13 @@ Scene load_scene(const std::filesystem::path& path) {
     f->done();
   }
 
+  int tracer_axis = -1, tracer_slabs = 1;
+  if (const auto tr = root.object_if("tracers")) {
+    tracer_axis = tr->choice("axis", {"x", "y", "z"})[0] - 'x';
+    tracer_slabs = static_cast<int>(tr->integer("slabs", 1, 1000));
+    tr->done();
+  }
+
   sc.duration = root.number("duration_s", Range::positive());
   const Node out = root.object("output");
   sc.output.interval = out.number("interval_s", Range::positive());
@@ -120,6 +127,7 @@ Scene load_scene(const std::filesystem::path& path) {
 
   s.particles = fill_lattice(s.box, s.numerics.dx, fluid_side_of(s.walls, min_distance));
   if (s.particles.size() == 0) root.fail("box", "expected a fluid domain that holds particles; the lattice found none");
+  if (tracer_axis >= 0) label_slabs(s.particles, s.box, tracer_axis, tracer_slabs);
 
   sc.resolved = root.raw();
   sc.resolved["resolved_SI"] = {{"dx_m", s.numerics.dx},

@@ -131,5 +131,18 @@ TEST(SimulationSetup, RejectsAPeriodicAxisShorterThanTwoAndAHalfSupports) {
   EXPECT_THROW(Simulation sim(std::move(s)), InputError);
 }
 
+TEST(Lattice, SlabLabelsSplitTheChannelEvenly) {
+  auto s = channel();
+  label_slabs(s.particles, s.box, 0, 2);
+  long zeros = 0;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    EXPECT_EQ(s.particles.label[i], s.particles.x[i] < 4e-4 ? 0 : 1);
+    zeros += s.particles.label[i] == 0;
+  }
+  EXPECT_EQ(2 * zeros, static_cast<long>(s.particles.size()));
+  // A plane lattice puts every particle dx/2 or more from the walls; 12 rows across 12 dx.
+  EXPECT_EQ(s.particles.size(), 8u * 12u * 8u);
+}
+
 }  // namespace
 }  // namespace tsesim::sph
