@@ -22,8 +22,10 @@ struct Numerics {
   double ap_eps_negative = 0.2;
   double ap_eps_positive = 0.01;
   int ap_exponent = 4;
-  // Cap of the no-slip ghost velocity ratio (wall_table.hpp); Morris et al. used 1.5.
-  double wall_beta_max = 1.5;
+  // Cap of the no-slip ghost velocity ratio (wall_table.hpp). Morris et al. used 1.5, which leaves a plane
+  // Poiseuille flow 5 % too fast at 16 particles across; a lattice row at dx/2 needs up to 1 + 1.58/0.42 =
+  // 4.8, so 5 leaves regular particles uncapped and only bounds the ones that come very close.
+  double wall_beta_max = 5.0;
   // Repulsion acts below r0 = this * dx from a wall.
   double repulsion_r0_over_dx = 0.25;
 };
