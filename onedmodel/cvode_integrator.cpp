@@ -87,9 +87,7 @@ void CvodeIntegrator::advance(double t_out) {
   m.t = t;
 }
 
-double CvodeIntegrator::time() const { return impl_->t; }
 const double* CvodeIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }
-std::size_t CvodeIntegrator::size() const { return impl_->n; }
 long CvodeIntegrator::steps() const {
   long s = 0;
   CVodeGetNumSteps(impl_->mem, &s);

@@ -33,9 +33,7 @@ class CvodeIntegrator {
   // CVODE's diagnosis when it cannot.
   void advance(double t_out);
 
-  double time() const;
   const double* state() const;
-  std::size_t size() const;
   long steps() const;
 
  private:

@@ -69,6 +69,7 @@ json summary_json(const RunOutcome& r) {
                         {"p_in_bar", s.p_in_Pa * 1e-5},
                         {"p_out_bar", s.p_out_Pa * 1e-5},
                         {"filled_length_mm", s.filled_length_m * 1e3},
+                        {"starved_fill", s.starved_fill},
                         {"filled_length_integrated_mm", p.filled_length_m[e] * 1e3}});
   }
   const double max_p = *std::max_element(p.pressure_Pa.begin(), p.pressure_Pa.end());
