@@ -26,7 +26,8 @@ std::string profiles_plot_script(const Screw& screw, const std::vector<MixingPro
       "set format x ''\n"
       "set ylabel 'fill ratio'\nset yrange [0:1.05]\nset y2label 'pressure (bar)'\nset y2tics\nset ytics nomirror\n"
       "plot 'profiles.csv' using 1:6 with steps lw 2 lc rgb '#1f77b4' title 'fill', "
-      "'' using 1:7 axes x1y2 with lines lw 2 lc rgb '#d62728' title 'pressure'\n"
+      "'' using 1:7 axes x1y2 with lines lw 2 lc rgb '#d62728' title 'pressure', "
+      "'' using 1:10 axes x1y2 with lines lw 1 dt 2 lc rgb 'black' title 'pressure, closed form'\n"
       "unset y2label\nunset y2tics\nset ytics mirror\nset autoscale y\n"
       "set ylabel 'power (W/m)'\n"
       "plot 'profiles.csv' using 1:9 with steps lw 2 lc rgb '#2ca02c' title 'power per length'\n",
@@ -34,7 +35,7 @@ std::string profiles_plot_script(const Screw& screw, const std::vector<MixingPro
   if (!mixing.empty()) {
     s += "set ylabel 'mixedness 1 - S'\nset yrange [0:1]\nplot ";
     for (std::size_t k = 0; k < mixing.size(); ++k)
-      s += fmt::format("{}'profiles.csv' using 1:(1-${}) with lines lw 2 title '{}'", k ? ", " : "", 10 + k, mixing[k].kind);
+      s += fmt::format("{}'profiles.csv' using 1:(1-${}) with lines lw 2 title '{}'", k ? ", " : "", 11 + k, mixing[k].kind);
     s += "\n";
   } else {
     s += "set ylabel 'mixedness'\nset yrange [0:1]\nset label 1 'no segregation exponents in the library' at graph 0.5,0.5 center\n"

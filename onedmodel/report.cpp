@@ -13,8 +13,8 @@ using nlohmann::json;
 
 namespace {
 
-std::string profiles_csv(const Screw& screw, const SteadyProfiles& p, double density_kg_m3) {
-  std::string s = "z_mm,element,position,type,hand,fill,pressure_bar,throughput_kg_h,power_W_per_m";
+std::string profiles_csv(const Screw& screw, const SteadyProfiles& p, const SteadyAnalysis& a, double density_kg_m3) {
+  std::string s = "z_mm,element,position,type,hand,fill,pressure_bar,throughput_kg_h,power_W_per_m,pressure_closed_form_bar";
   for (const auto& m : p.mixing) s += ",segregation_" + m.kind.substr(2);
   s += "\n";
   const double rho_h = density_kg_m3 * 3600.0;
@@ -23,6 +23,7 @@ std::string profiles_csv(const Screw& screw, const SteadyProfiles& p, double den
     s += fmt::format("{:.4f},{},{},{},{},{:.8f},{:.6g},{:.6g},{:.6g}", screw.z_mid(i) * 1e3, e.name,
                      screw.element_of[i] + 1, e.type, e.hand, std::min(p.fill[i], 1.0), p.pressure_Pa[i] * 1e-5,
                      p.throughput_m3_s[i] * rho_h, p.power_W_per_m[i]);
+    s += fmt::format(",{:.6g}", a.pressure_at(screw, screw.z_mid(i)) * 1e-5);
     for (const auto& m : p.mixing) s += fmt::format(",{:.6g}", m.segregation[i]);
     s += "\n";
   }
@@ -112,7 +113,7 @@ json summary_json(const RunOutcome& r) {
 
 void write_report(RunFolder& folder, const RunOutcome& r) {
   const auto& screw = r.model.screw();
-  folder.write_text("profiles.csv", profiles_csv(screw, r.profiles, r.model.material().density_kg_m3));
+  folder.write_text("profiles.csv", profiles_csv(screw, r.profiles, r.analysis, r.model.material().density_kg_m3));
   std::string elements = "element,position,type,hand,z_start_mm,z_end_mm\n";
   for (std::size_t e = 0; e < screw.elements.size(); ++e) {
     const auto& pe = screw.elements[e];
