@@ -2,7 +2,7 @@
 // write nothing. Each kind of error once, through two subcommands that read different config kinds.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
+#include "support/run_tsesim.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -12,21 +12,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string err;
-};
+using Result = tsesim::testing::CommandResult;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(TSESIM_BINARY) + " " + args + " 2>&1 >/dev/null";
-  Result r{-1, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) r.err += buf;
-  const int status = pclose(pipe);
-  if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
-  return r;
-}
+// Error messages go to stderr; that is what these tests read.
+Result run(const std::string& args) { return tsesim::testing::run_tsesim(args, "2>&1 >/dev/null"); }
 
 class ConfigErrors : public ::testing::Test {
  protected:
@@ -58,35 +47,35 @@ TEST_F(ConfigErrors, UnknownKey) {
   const auto f = write("e.json", std::string(kConveying) + R"("pitch_mm": 15, "length_mm": 15, "pitch": 15})");
   const auto r = geometry(f);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find(f.string() + ": /pitch: unknown key"), std::string::npos) << r.err;
+  EXPECT_NE(r.output.find(f.string() + ": /pitch: unknown key"), std::string::npos) << r.output;
 }
 
 TEST_F(ConfigErrors, MissingKey) {
   const auto f = write("e.json", std::string(kConveying) + R"("length_mm": 15})");
   const auto r = geometry(f);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find(f.string() + ": /pitch_mm: missing key"), std::string::npos) << r.err;
+  EXPECT_NE(r.output.find(f.string() + ": /pitch_mm: missing key"), std::string::npos) << r.output;
 }
 
 TEST_F(ConfigErrors, WrongType) {
   const auto f = write("e.json", std::string(kConveying) + R"("pitch_mm": "15", "length_mm": 15})");
   const auto r = geometry(f);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find(": /pitch_mm: expected a number > 0, found a string"), std::string::npos) << r.err;
+  EXPECT_NE(r.output.find(": /pitch_mm: expected a number > 0, found a string"), std::string::npos) << r.output;
 }
 
 TEST_F(ConfigErrors, OutOfRange) {
   const auto f = write("e.json", std::string(kConveying) + R"("pitch_mm": -15, "length_mm": 15})");
   const auto r = geometry(f);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find(": /pitch_mm: expected a number > 0, found -15"), std::string::npos) << r.err;
+  EXPECT_NE(r.output.find(": /pitch_mm: expected a number > 0, found -15"), std::string::npos) << r.output;
 }
 
 TEST_F(ConfigErrors, SyntaxError) {
   const auto f = write("e.json", "{\"name\": \"X\",\n \"machine\" \"nano16\"}\n");
   const auto r = geometry(f);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("not valid JSON at line 2"), std::string::npos) << r.err;
+  EXPECT_NE(r.output.find("not valid JSON at line 2"), std::string::npos) << r.output;
 }
 
 TEST_F(ConfigErrors, ScrewConfigEntryIsNamedByIndex) {
@@ -97,7 +86,7 @@ TEST_F(ConfigErrors, ScrewConfigEntryIsNamedByIndex) {
   const auto r = run("run " + f.string() + " --library " + std::string(TSESIM_SOURCE_DIR) +
                      "/tests/onedmodel/data/test_library.json -o " + out.string());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find(f.string() + ": /elements/0/count"), std::string::npos) << r.err;
+  EXPECT_NE(r.output.find(f.string() + ": /elements/0/count"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -1,6 +1,8 @@
 // `tsesim geometry`: the JSON of derived quantities, the files it writes, and exit code 2 on bad input.
 #include <gtest/gtest.h>
 
+#include "support/run_tsesim.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -13,28 +15,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string out;
-};
+using Result = tsesim::testing::CommandResult;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(TSESIM_BINARY) + " " + args + " 2>/dev/null";
-  Result r{0, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) r.out += buf;
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+Result run(const std::string& args) { return tsesim::testing::run_tsesim(args, "2>/dev/null"); }
 
 TEST(GeometryCommand, PrintsDerivedQuantitiesAsJsonAndWritesPictureAndSurface) {
   const fs::path dir = fs::temp_directory_path() / "tsesim_geometry_cli";
   fs::remove_all(dir);
   const auto r = run("geometry nano16/K60 --json --angle-deg 15 -o " + dir.string());
-  ASSERT_EQ(r.code, 0) << r.out;
-  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
   for (const char* key : {"A_free_mm2", "V_free_mm3", "length_mm", "period_mm", "tip_angle_deg", "channel_depth_mm"})
     ASSERT_TRUE(j.contains(key)) << key;
   EXPECT_NEAR(j["A_free_mm2"].get<double>(), 89.902, 0.005 * 89.902);

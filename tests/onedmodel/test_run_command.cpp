@@ -1,6 +1,8 @@
 // `tsesim run` end to end: the shipped screw without its library, a full run, an impossible operating point.
 #include <gtest/gtest.h>
 
+#include "support/run_tsesim.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,21 +14,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int rc;
-  std::string output;
-};
+using Result = tsesim::testing::CommandResult;
 
-Result tsesim(const std::string& args) {
-  const std::string cmd = std::string(TSESIM_BINARY) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  char buf[512];
-  while (fgets(buf, sizeof buf, p)) r.output += buf;
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+Result run_cmd(const std::string& args) { return tsesim::testing::run_tsesim(args); }
 
 const std::string kLibrary = std::string(TSESIM_SOURCE_DIR) + "/tests/onedmodel/data/test_library.json";
 
@@ -42,8 +32,8 @@ TEST(RunCommand, MissingShippedLibraryIsAClearInputError) {
   if (fs::exists(fs::path(TSESIM_SOURCE_DIR) / "configs/library/nano16.json"))
     GTEST_SKIP() << "the calibrated NANO16 library has shipped";
   const fs::path out = fresh("tsesim_run_nolib");
-  const auto r = tsesim("run nano16_hme -o " + out.string());
-  EXPECT_EQ(r.rc, 2) << r.output;
+  const auto r = run_cmd("run nano16_hme -o " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("is not there yet"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--library"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
@@ -51,8 +41,8 @@ TEST(RunCommand, MissingShippedLibraryIsAClearInputError) {
 
 TEST(RunCommand, WritesProfilesRtdAndSummary) {
   const fs::path out = fresh("tsesim_run_nano16");
-  const auto r = tsesim("-q run nano16_hme --library " + kLibrary + " -o " + out.string());
-  ASSERT_EQ(r.rc, 0) << r.output;
+  const auto r = run_cmd("-q run nano16_hme --library " + kLibrary + " -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f : {"profiles.csv", "rtd.csv", "timeseries.csv", "elements.csv", "summary.json", "run.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   std::ifstream in(out / "summary.json");
@@ -67,8 +57,8 @@ TEST(RunCommand, WritesProfilesRtdAndSummary) {
 
 TEST(RunCommand, ImpossibleFeedIsReportedNotASolverFailure) {
   const fs::path out = fresh("tsesim_run_toomuch");
-  const auto r = tsesim("run nano16_hme --library " + kLibrary + " --feed-kg-h 50 -o " + out.string());
-  EXPECT_EQ(r.rc, 2) << r.output;
+  const auto r = run_cmd("run nano16_hme --library " + kLibrary + " --feed-kg-h 50 -o " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("impossible operating point (feed 50 kg/h, 150 rpm)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("kg/h = ρ A1 n D^3"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
@@ -80,8 +70,8 @@ TEST(RunCommand, UnknownElementNamesItsEntry) {
   std::string text((std::istreambuf_iterator<char>(src)), std::istreambuf_iterator<char>());
   text.replace(text.find("\"K60\""), 5, "\"K61\"");
   std::ofstream(cfg) << text;
-  const auto r = tsesim("run " + cfg.string() + " --library " + kLibrary + " -o " + fresh("tsesim_run_bad").string());
-  EXPECT_EQ(r.rc, 2) << r.output;
+  const auto r = run_cmd("run " + cfg.string() + " --library " + kLibrary + " -o " + fresh("tsesim_run_bad").string());
+  EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("/elements/4/element"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("K61"), std::string::npos) << r.output;
 }
