@@ -67,9 +67,10 @@ class ElementCommand : public Command {
                  sim.particles().size(), scene.dx * 1e3, scene.cell_length * 1e3, sim.dt(),
                  scene.setup.fluid.background_pressure, scene.pbg_from_table ? " (Table 3.2)" : "");
 
+    // The folder is made once the run has finished, so a run stopped by the guard leaves nothing behind.
+    const auto r = sph::run_element(sim, scene, g, o_, c_);
     RunFolder folder(out_.empty() ? default_output_dir("element", fmt::format("{}-fz{:g}", id, o_.fz)) : std::filesystem::path(out_),
                      "element", ctx.command_line);
-    const auto r = sph::run_element(sim, scene, g, o_, c_);
 
     diag::write_series_curve(folder, "V_star", "V*", r.t, r.v_star, r.v);
     diag::write_series_curve(folder, "P_star", "P*", r.t, r.p_star, r.p);
