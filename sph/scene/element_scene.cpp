@@ -21,8 +21,6 @@ BackgroundPressure thesis_background_pressure(const std::string& id) {
 ElementScene make_element_scene(const geometry::ElementGeometry& g, const ElementRunOptions& o) {
   const auto d = g.derived();
   const double h = o.h_over_dx * o.dx;
-  // The walls must be exact over the kernel support and a little beyond, where the guard looks for particles.
-  const double accurate = 3.0 * h + o.dx;
   const double L = o.cell_length > 0 ? o.cell_length : d.period;
   const double periods = L / d.period;
   if (std::abs(periods - std::round(periods)) > 1e-6 || std::round(periods) < 1)
@@ -38,7 +36,9 @@ ElementScene make_element_scene(const geometry::ElementGeometry& g, const Elemen
   sc.cell_length = L;
   sc.dx = L / static_cast<double>(nz);
   sc.free_area = d.free_area;
-  sc.walls = g.walls(o.speed_rps, accurate);
+  // The wall terms need exact distances within the kernel support only (1 % margin); farther out a lower bound with
+  // the right sign is enough, and it skips the helical minimisation that dominates the run time.
+  sc.walls = g.walls(o.speed_rps, 1.01 * 2.0 * o.h_over_dx * sc.dx);
 
   Setup& s = sc.setup;
   const auto fb = g.fluid_box();
