@@ -5,24 +5,27 @@
 
 #include "support/run_tsesim.hpp"
 
+namespace {
+
 namespace fs = std::filesystem;
-using tsesim::testing::run_tsesim;
+
+// Runs `tsesim element ARGS -o <fresh folder>` and checks the rejection: code 2, `message` in the output, no folder.
+void expect_rejected(const std::string& args, const std::string& message) {
+  // One folder per test: ctest runs the tests of this program in parallel.
+  const fs::path out = fs::temp_directory_path() /
+                       ("tsesim_element_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::remove_all(out);
+  const auto r = tsesim::testing::run_tsesim("element " + args + " -o " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
 
 TEST(CliElement, CellThatIsNotAWholeNumberOfPeriodsIsRejected) {
-  const fs::path out = fs::temp_directory_path() / "tsesim_element_bad_cell";
-  fs::remove_all(out);
   // C15's period is T/3 = 5 mm; 7 mm would not match itself across the periodic seam.
-  const auto r = run_tsesim("element nano16/C15 --cell-length-mm 7 --dx-mm 0.5 -o " + out.string());
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("not a whole number of the element's period 5 mm"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(out));
+  expect_rejected("nano16/C15 --cell-length-mm 7 --dx-mm 0.5", "not a whole number of the element's period 5 mm");
 }
 
-TEST(CliElement, UnknownElementIsRejected) {
-  const fs::path out = fs::temp_directory_path() / "tsesim_element_unknown";
-  fs::remove_all(out);
-  const auto r = run_tsesim("element nano16/C99 -o " + out.string());
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("nano16/C99"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(out));
-}
+TEST(CliElement, UnknownElementIsRejected) { expect_rejected("nano16/C99", "nano16/C99"); }
