@@ -1,0 +1,52 @@
+// tsesim compare: the pressure and power characteristics of two element libraries side by side (thesis §4.3,
+// Fig. 4.12: triple- against double-flighted) and the table of nearest equivalents.
+#include <cstdio>
+
+#include <spdlog/spdlog.h>
+
+#include "app/command.hpp"
+#include "common/output.hpp"
+#include "onedmodel/element_library.hpp"
+#include "onedmodel/equivalents.hpp"
+#include "onedmodel/equivalents_report.hpp"
+#include "onedmodel/scaleup_inputs.hpp"
+
+namespace tsesim::app {
+namespace {
+
+class CompareCommand : public Command {
+ public:
+  void configure(CLI::App& sub) override {
+    sub.add_option("--library-from", from_, "Element library of the first machine (default: configs/library/nano16.json)");
+    sub.add_option("--library-to", to_, "Element library of the second machine (default: configs/library/micro27.json)");
+    sub.add_option("-o,--output", output_, "Run folder (default: out/compare-<library>-<library>, the file names)");
+    sub.footer(std::string("Nearest equivalents: ") + oned::kDistanceDefinition + ".");
+  }
+
+  int run(const Context& ctx) override {
+    using namespace tsesim::oned;
+    const auto from_path = library_or_shipped(from_, "nano16", "--library-from");
+    const auto to_path = library_or_shipped(to_, "micro27", "--library-to");
+    const ElementLibrary from = load_library(from_path), to = load_library(to_path);
+    const auto table = nearest_equivalents(from, to);
+    const auto stem = from_path.stem().string() + "-" + to_path.stem().string();
+    RunFolder folder(output_.empty() ? default_output_dir("compare", stem) : std::filesystem::path(output_), "compare",
+                     ctx.command_line);
+    write_comparison(folder, from, to, table);
+    folder.finish({{"library_from", from_path.string()}, {"library_to", to_path.string()}},
+                  {{"distance", kDistanceDefinition}, {"equivalents", equivalents_json(table)}});
+    if (!ctx.quiet) {
+      std::printf("%s\n\n", kDistanceDefinition);
+      std::fputs(equivalents_table(table, from, to).terminal().c_str(), stdout);
+    }
+    spdlog::info("wrote {}", folder.dir().string());
+    return 0;
+  }
+
+ private:
+  std::string from_, to_, output_;
+};
+
+}  // namespace
+TSESIM_REGISTER_COMMAND(CompareCommand, "compare", 11, "Characteristics of two element libraries side by side, nearest equivalents");
+}  // namespace tsesim::app

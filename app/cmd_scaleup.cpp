@@ -1,0 +1,110 @@
+// tsesim scaleup: a process on one machine (NANO16: screw configuration, feed, speed) moved to another
+// (MICRO27) by named rules (onedmodel/scaleup_rules.hpp), each proposal simulated with the 1-D model and
+// reported side by side with the process.
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <optional>
+#include <utility>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "app/command.hpp"
+#include "common/config.hpp"
+#include "common/output.hpp"
+#include "onedmodel/element_library.hpp"
+#include "onedmodel/scaleup_inputs.hpp"
+#include "onedmodel/scaleup_process.hpp"
+#include "onedmodel/scaleup_report.hpp"
+#include "onedmodel/scaleup_rules.hpp"
+#include "onedmodel/scaleup_screw.hpp"
+#include "onedmodel/screw_config.hpp"
+
+namespace tsesim::app {
+namespace {
+
+class ScaleupCommand : public Command {
+ public:
+  void configure(CLI::App& sub) override {
+    sub.add_option("screw", screw_, "Screw configuration of the process (path, or name in configs/screws)")->required();
+    sub.add_option("--library-from", from_,
+                   "Element library of the process's machine (default: the configuration's, else configs/library/<machine>.json)");
+    sub.add_option("--library-to", to_,
+                   "Element library of the target machine (default: configs/library/<machine>.json of --screw-to, else micro27.json)");
+    sub.add_option("--screw-to", screw_to_,
+                   "Screw configuration on the target machine (default: derived, each element its nearest equivalent)");
+    sub.add_option("--feed-kg-h", feed_kg_h_, "Process feed rate in kg/h, overrides operating_point.feed_kg_h")
+        ->check(CLI::PositiveNumber);
+    sub.add_option("--speed-rpm", speed_rpm_, "Process screw speed in 1/min, overrides operating_point.speed_rpm")
+        ->check(CLI::PositiveNumber);
+    sub.add_option("-o,--output", output_, "Run folder (default: out/scaleup-<screw name>)");
+    sub.footer(
+        "Rules (all keep V* = Q/(n D^3)): equal_vstar n2 = n1; equal_tip_speed n2 = n1 D1/D2; equal_sme and "
+        "equal_residence_time solve n2 with the 1-D model. A derived target screw maps each element to its nearest "
+        "equivalent (see tsesim compare) and scales the die and the cell length by D2/D1.");
+  }
+
+  int run(const Context& ctx) override {
+    using namespace tsesim::oned;
+    ScrewConfig cfg = scaleup_process_config(load_screw_config(config::resolve(screw_, "screws")));
+    if (feed_kg_h_) cfg.op.feed_kg_s = *feed_kg_h_ / 3600.0;
+    if (speed_rpm_) cfg.op.speed_rev_s = *speed_rpm_ / 60.0;
+    const auto from_path = !from_.empty() || !cfg.library.empty() ? library_path(cfg, from_)
+                                                                  : library_or_shipped("", cfg.machine, "--library-from");
+    std::optional<std::filesystem::path> screw_to;
+    if (!screw_to_.empty()) screw_to = config::resolve(screw_to_, "screws");
+    const std::string to_machine = screw_to ? load_screw_config(*screw_to).machine : "micro27";
+    const auto to_path = library_or_shipped(to_, to_machine, "--library-to");
+    const ElementLibrary from = load_library(from_path), to = load_library(to_path);
+
+    ProcessRun process(cfg, from);
+    const TargetScrew target = screw_to ? given_target_screw(*screw_to, cfg, to) : derive_target_screw(cfg, from, to);
+    const ScaleInput in{from.machine.bore_m, to.machine.bore_m, cfg.op, process.metrics()};
+
+    // Every run on the target machine, by operating point: a rule's answer is one of the runs it made.
+    std::map<std::pair<double, double>, std::unique_ptr<ProcessRun>> runs;
+    const auto run_at = [&](const OperatingPoint& op) -> ProcessRun& {
+      auto& slot = runs[{op.feed_kg_s, op.speed_rev_s}];
+      if (!slot) {
+        try {
+          slot = std::make_unique<ProcessRun>(config_at(target, op), to);
+        } catch (const InputError& e) {
+          runs.erase({op.feed_kg_s, op.speed_rev_s});
+          throw InputError(fmt::format("{} screw {} at the process's V*: {}", to.machine.name, target.config.name, e.what()));
+        }
+      }
+      return *slot;
+    };
+    std::vector<Proposal> proposals;
+    for (const ScaleRule rule : all_scale_rules()) {
+      proposals.push_back(propose(rule, in, [&](const OperatingPoint& op) { return run_at(op).metrics(); }));
+      spdlog::info("{}: {:.4g} rpm, {:.4g} kg/h", rule_name(rule), proposals.back().op.speed_rev_s * 60.0,
+                   proposals.back().op.feed_kg_s * 3600.0);
+    }
+    std::vector<ScaleupColumn> columns{{"process", &process, nullptr}};
+    for (const auto& p : proposals) columns.push_back({rule_name(p.rule), &run_at(p.op), &p});
+
+    RunFolder folder(output_.empty() ? default_output_dir("scaleup", cfg.name) : std::filesystem::path(output_),
+                     "scaleup", ctx.command_line);
+    write_scaleup(folder, columns, target, ctx.command_line);
+    folder.finish({{"screw_config", cfg.file.string()},
+                   {"library_from", from_path.string()},
+                   {"library_to", to_path.string()},
+                   {"screw_to", screw_to ? nlohmann::json(screw_to->string()) : nlohmann::json("derived")},
+                   {"feed_kg_h", cfg.op.feed_kg_s * 3600.0},
+                   {"speed_rpm", cfg.op.speed_rev_s * 60.0}},
+                  scaleup_json(columns, target));
+    if (!ctx.quiet) std::fputs(side_by_side(columns).terminal().c_str(), stdout);
+    spdlog::info("wrote {}", folder.dir().string());
+    return 0;
+  }
+
+ private:
+  std::string screw_, from_, to_, screw_to_, output_;
+  std::optional<double> feed_kg_h_, speed_rpm_;
+};
+
+}  // namespace
+TSESIM_REGISTER_COMMAND(ScaleupCommand, "scaleup", 12, "Scale a process to another machine by named rules, 1-D model of each");
+}  // namespace tsesim::app

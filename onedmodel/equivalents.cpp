@@ -1,0 +1,64 @@
+#include "onedmodel/equivalents.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "common/errors.hpp"
+
+namespace tsesim::oned {
+
+std::string equivalence_class(const ElementSpec& e) {
+  return e.type + "/" + (e.ch.pressure_neutral ? std::string("neutral") : e.hand);
+}
+
+std::optional<double> characteristic_distance(const ElementSpec& from, const ElementSpec& to) {
+  if (equivalence_class(from) != equivalence_class(to)) return std::nullopt;
+  const auto sq = [](double a, double b) {
+    const double l = std::log(b / a);
+    return l * l;
+  };
+  const auto& a = from.ch;
+  const auto& b = to.ch;
+  if (a.pressure_neutral) return std::sqrt(0.5 * (sq(a.A0, b.A0) + sq(a.B0, b.B0)));
+  return std::sqrt(0.25 * (sq(a.A1, b.A1) + sq(a.A2, b.A2) + sq(a.B1, b.B1) + sq(a.B2, b.B2)));
+}
+
+std::vector<Equivalent> nearest_equivalents(const ElementLibrary& from, const ElementLibrary& to) {
+  std::vector<Equivalent> table;
+  for (const auto& e : from.elements) {
+    Equivalent q{&e};
+    for (const auto& c : to.elements) {
+      const auto d = characteristic_distance(e, c);
+      if (!d) continue;
+      if (!q.nearest || *d < q.distance) {
+        q.runner_up = q.nearest;
+        q.runner_up_distance = q.distance;
+        q.nearest = &c;
+        q.distance = *d;
+      } else if (!q.runner_up || *d < q.runner_up_distance) {
+        q.runner_up = &c;
+        q.runner_up_distance = *d;
+      }
+    }
+    table.push_back(q);
+  }
+  return table;
+}
+
+const Equivalent& require_equivalent(const std::vector<Equivalent>& table, const std::string& from_name,
+                                     const ElementLibrary& to) {
+  for (const auto& q : table) {
+    if (q.from->name != from_name) continue;
+    if (!q.nearest)
+      throw InputError(fmt::format(
+          "element {} ({}) has no counterpart in library {}: it holds no {} element; add one to that library or "
+          "give the target screw with --screw-to FILE",
+          from_name, equivalence_class(*q.from), to.file.string(), equivalence_class(*q.from)));
+    return q;
+  }
+  throw std::logic_error("element " + from_name + " is not in the equivalents table");
+}
+
+}  // namespace tsesim::oned

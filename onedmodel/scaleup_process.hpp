@@ -1,0 +1,47 @@
+#pragma once
+// One steady 1-D model run of a screw configuration, kept whole so that a scale-up can compare runs and write
+// each one's report as `tsesim run` would. Not copyable or movable: the model refers to the screw and the
+// report to the configuration it holds.
+#include <filesystem>
+#include <memory>
+
+#include "onedmodel/element_library.hpp"
+#include "onedmodel/process_simulation.hpp"
+#include "onedmodel/profiles.hpp"
+#include "onedmodel/report.hpp"
+#include "onedmodel/rtd.hpp"
+#include "onedmodel/scaleup_rules.hpp"
+#include "onedmodel/screw.hpp"
+#include "onedmodel/screw_config.hpp"
+#include "onedmodel/steady_analysis.hpp"
+
+namespace tsesim::oned {
+
+class ProcessRun {
+ public:
+  // From an empty screw to steady state at cfg.op; an impossible operating point is an InputError.
+  ProcessRun(ScrewConfig cfg, const ElementLibrary& lib);
+  ProcessRun(const ProcessRun&) = delete;
+  ProcessRun& operator=(const ProcessRun&) = delete;
+
+  const ScrewConfig& config() const { return cfg_; }
+  const Screw& screw() const { return screw_; }
+  const SteadyProfiles& profiles() const { return profiles_; }
+  const SteadyAnalysis& analysis() const { return analysis_; }
+  ProcessMetrics metrics() const { return {profiles_.sme_J_per_kg, profiles_.mean_residence_s}; }
+  // The residence time distribution, computed on first use (it costs more than the rest of a run's report).
+  const Rtd& rtd();
+  RunOutcome outcome();
+
+ private:
+  ScrewConfig cfg_;
+  std::filesystem::path library_;
+  Screw screw_;
+  ProcessSimulation sim_;
+  SimulationResult result_;
+  SteadyProfiles profiles_;
+  SteadyAnalysis analysis_;
+  std::unique_ptr<Rtd> rtd_;
+};
+
+}  // namespace tsesim::oned

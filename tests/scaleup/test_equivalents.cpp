@@ -1,0 +1,108 @@
+// The equivalents distance on hand-computed cases, its classes, and the nearest-equivalent table against a
+// brute-force search over the made-up test libraries.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "common/errors.hpp"
+#include "onedmodel/equivalents.hpp"
+#include "scaleup/scaleup_support.hpp"
+
+namespace tsesim::oned {
+namespace {
+
+ElementSpec conveying(const std::string& name, double A1, double A2, double B1, double B2,
+                      const std::string& hand = "right") {
+  ElementSpec e;
+  e.name = name;
+  e.type = "conveying";
+  e.hand = hand;
+  e.ch.A1 = A1;
+  e.ch.A2 = A2;
+  e.ch.B1 = B1;
+  e.ch.B2 = B2;
+  return e;
+}
+
+ElementSpec neutral(const std::string& name, double A0, double B0) {
+  ElementSpec e;
+  e.name = name;
+  e.type = "kneading";
+  e.hand = "neutral";
+  e.ch.pressure_neutral = e.ch.power_neutral = true;
+  e.ch.A0 = A0;
+  e.ch.B0 = B0;
+  return e;
+}
+
+TEST(Equivalents, DistanceIsTheRmsLogRatio) {
+  const auto a = conveying("a", 0.1, 5000, 0.3, 2000);
+  EXPECT_EQ(*characteristic_distance(a, a), 0.0);
+  // One parameter e times larger: sqrt(1/4).
+  EXPECT_NEAR(*characteristic_distance(a, conveying("b", 0.1 * std::numbers::e, 5000, 0.3, 2000)), 0.5, 1e-15);
+  // Every parameter twice: ln 2.
+  const auto twice = conveying("c", 0.2, 10000, 0.6, 4000);
+  EXPECT_NEAR(*characteristic_distance(a, twice), std::log(2.0), 1e-15);
+  EXPECT_NEAR(*characteristic_distance(twice, a), *characteristic_distance(a, twice), 1e-15);
+  EXPECT_NEAR(*characteristic_distance(neutral("n", 1000, 200), neutral("m", 1000 * std::numbers::e, 200)), std::sqrt(0.5), 1e-15);
+}
+
+TEST(Equivalents, OnlyElementsOfOneClassAreCompared) {
+  const auto right = conveying("r", 0.1, 5000, 0.3, 2000);
+  const auto left = conveying("l", -0.1, -5000, -0.3, 2000, "left");
+  auto kneading = right;
+  kneading.type = "kneading";
+  EXPECT_FALSE(characteristic_distance(right, left));
+  EXPECT_FALSE(characteristic_distance(right, kneading));
+  EXPECT_FALSE(characteristic_distance(kneading, neutral("n", 1000, 200)));
+  // A flow-neutral element is flow-neutral whatever hand the library gives it.
+  auto right_handed_neutral = neutral("k", 1000, 200);
+  right_handed_neutral.hand = "right";
+  EXPECT_TRUE(characteristic_distance(right_handed_neutral, neutral("n", 1000, 200)));
+}
+
+TEST(Equivalents, NearestIsTheMinimumOverTheOtherLibrary) {
+  const auto nano = load_library(test::kNanoLibrary), micro = load_library(test::kMicroLibrary);
+  const auto table = nearest_equivalents(nano, micro);
+  ASSERT_EQ(table.size(), nano.elements.size());
+  for (const auto& q : table) {
+    ASSERT_NE(q.nearest, nullptr) << q.from->name;
+    int comparable = 0;
+    for (const auto& c : micro.elements) {
+      const auto d = characteristic_distance(*q.from, c);
+      if (!d) continue;
+      ++comparable;
+      EXPECT_GE(*d, q.distance) << q.from->name << " vs " << c.name;
+      if (&c != q.nearest) {
+        EXPECT_GE(*d, q.runner_up_distance) << q.from->name << " vs " << c.name;
+      }
+    }
+    EXPECT_EQ(q.runner_up != nullptr, comparable > 1) << q.from->name;
+  }
+  // The made-up libraries echo thesis §4.3: the triple-flighted C20 behaves like the double-flighted C15.
+  const auto& c20 = require_equivalent(table, "C20", micro);
+  EXPECT_EQ(c20.nearest->name, "C15");
+  EXPECT_LT(c20.distance, 0.05);
+  EXPECT_EQ(require_equivalent(table, "K60", micro).nearest->name, "K90");
+  EXPECT_EQ(require_equivalent(table, "C15-LH", micro).nearest->hand, "left");
+}
+
+TEST(Equivalents, MissingClassIsAnInputErrorNamingTheElement) {
+  const auto nano = load_library(test::kNanoLibrary);
+  auto micro = load_library(test::kMicroLibrary);
+  std::erase_if(micro.elements, [](const ElementSpec& e) { return e.hand == "left"; });
+  const auto table = nearest_equivalents(nano, micro);
+  try {
+    require_equivalent(table, "C15-LH", micro);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("C15-LH"), std::string::npos) << what;
+    EXPECT_NE(what.find("conveying/left"), std::string::npos) << what;
+    EXPECT_NE(what.find("--screw-to"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace tsesim::oned
