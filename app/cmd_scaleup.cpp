@@ -2,12 +2,8 @@
 // (MICRO27) by named rules (onedmodel/scaleup_rules.hpp), each proposal simulated with the 1-D model and
 // reported side by side with the process.
 #include <cstdio>
-#include <map>
-#include <memory>
 #include <optional>
-#include <utility>
 
-#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
@@ -62,28 +58,15 @@ class ScaleupCommand : public Command {
     const TargetScrew target = screw_to ? given_target_screw(*screw_to, cfg, to) : derive_target_screw(cfg, from, to);
     const ScaleInput in{from.machine.bore_m, to.machine.bore_m, cfg.op, process.metrics()};
 
-    // Every run on the target machine, by operating point: a rule's answer is one of the runs it made.
-    std::map<std::pair<double, double>, std::unique_ptr<ProcessRun>> runs;
-    const auto run_at = [&](const OperatingPoint& op) -> ProcessRun& {
-      auto& slot = runs[{op.feed_kg_s, op.speed_rev_s}];
-      if (!slot) {
-        try {
-          slot = std::make_unique<ProcessRun>(config_at(target, op), to);
-        } catch (const InputError& e) {
-          runs.erase({op.feed_kg_s, op.speed_rev_s});
-          throw InputError(fmt::format("{} screw {} at the process's V*: {}", to.machine.name, target.config.name, e.what()));
-        }
-      }
-      return *slot;
-    };
+    TargetRuns runs(target, to);
     std::vector<Proposal> proposals;
     for (const ScaleRule rule : all_scale_rules()) {
-      proposals.push_back(propose(rule, in, [&](const OperatingPoint& op) { return run_at(op).metrics(); }));
+      proposals.push_back(propose(rule, in, runs.metrics()));
       spdlog::info("{}: {:.4g} rpm, {:.4g} kg/h", rule_name(rule), proposals.back().op.speed_rev_s * 60.0,
                    proposals.back().op.feed_kg_s * 3600.0);
     }
     std::vector<ScaleupColumn> columns{{"process", &process, nullptr}};
-    for (const auto& p : proposals) columns.push_back({rule_name(p.rule), &run_at(p.op), &p});
+    for (const auto& p : proposals) columns.push_back({rule_name(p.rule), &runs.at(p.op), &p});
 
     RunFolder folder(output_.empty() ? default_output_dir("scaleup", cfg.name) : std::filesystem::path(output_),
                      "scaleup", ctx.command_line);

@@ -1,5 +1,9 @@
 #include "onedmodel/scaleup_process.hpp"
 
+#include <fmt/format.h>
+
+#include "common/errors.hpp"
+
 namespace tsesim::oned {
 
 ProcessRun::ProcessRun(ScrewConfig cfg, const ElementLibrary& lib)
@@ -18,6 +22,16 @@ const Rtd& ProcessRun::rtd() {
 
 RunOutcome ProcessRun::outcome() {
   return {cfg_, library_, sim_.model(), result_, profiles_, analysis_, rtd()};
+}
+
+ProcessRun& TargetRuns::at(const OperatingPoint& op) {
+  const std::pair<double, double> key{op.feed_kg_s, op.speed_rev_s};
+  if (auto it = runs_.find(key); it != runs_.end()) return *it->second;
+  try {
+    return *runs_.emplace(key, std::make_unique<ProcessRun>(config_at(target_, op), lib_)).first->second;
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{} screw {} at the process's V*: {}", lib_.machine.name, target_.config.name, e.what()));
+  }
 }
 
 }  // namespace tsesim::oned

@@ -3,7 +3,9 @@
 // each one's report as `tsesim run` would. Not copyable or movable: the model refers to the screw and the
 // report to the configuration it holds.
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <utility>
 
 #include "onedmodel/element_library.hpp"
 #include "onedmodel/process_simulation.hpp"
@@ -11,6 +13,7 @@
 #include "onedmodel/report.hpp"
 #include "onedmodel/rtd.hpp"
 #include "onedmodel/scaleup_rules.hpp"
+#include "onedmodel/scaleup_screw.hpp"
 #include "onedmodel/screw.hpp"
 #include "onedmodel/screw_config.hpp"
 #include "onedmodel/steady_analysis.hpp"
@@ -42,6 +45,23 @@ class ProcessRun {
   SteadyProfiles profiles_;
   SteadyAnalysis analysis_;
   std::unique_ptr<Rtd> rtd_;
+};
+
+// The runs of one target screw at the operating points the rules ask for, each made once: a solved rule's
+// answer is one of the runs it made, and the closed-form rules' points are the solver's start.
+class TargetRuns {
+ public:
+  TargetRuns(const TargetScrew& target, const ElementLibrary& lib) : target_(target), lib_(lib) {}
+  // An impossible operating point is an InputError that names the target screw.
+  ProcessRun& at(const OperatingPoint& op);
+  MetricsAt metrics() {
+    return [this](const OperatingPoint& op) { return at(op).metrics(); };
+  }
+
+ private:
+  const TargetScrew& target_;
+  const ElementLibrary& lib_;
+  std::map<std::pair<double, double>, std::unique_ptr<ProcessRun>> runs_;
 };
 
 }  // namespace tsesim::oned

@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <memory>
 
 #include "onedmodel/scaleup_process.hpp"
@@ -30,10 +29,11 @@ class SimilarMachines : public ::testing::Test {
     cfg_ = std::make_unique<ScrewConfig>(scaleup_process_config(load_screw_config(test::kNanoScrew)));
     process_ = std::make_unique<ProcessRun>(*cfg_, *nano_);
     target_ = std::make_unique<TargetScrew>(derive_target_screw(*cfg_, *nano_, *micro_));
+    runs_ = std::make_unique<TargetRuns>(*target_, *micro_);
     input_ = {nano_->machine.bore_m, kMicroBore_m, cfg_->op, process_->metrics()};
   }
   static void TearDownTestSuite() {
-    runs_.clear();
+    runs_.reset();
     target_.reset();
     process_.reset();
     cfg_.reset();
@@ -41,14 +41,8 @@ class SimilarMachines : public ::testing::Test {
     nano_.reset();
   }
 
-  static ProcessRun& run_at(const OperatingPoint& op) {
-    auto& slot = runs_[{op.feed_kg_s, op.speed_rev_s}];
-    if (!slot) slot = std::make_unique<ProcessRun>(config_at(*target_, op), *micro_);
-    return *slot;
-  }
-  static Proposal proposal(ScaleRule rule) {
-    return propose(rule, input_, [](const OperatingPoint& op) { return run_at(op).metrics(); });
-  }
+  static ProcessRun& run_at(const OperatingPoint& op) { return runs_->at(op); }
+  static Proposal proposal(ScaleRule rule) { return propose(rule, input_, runs_->metrics()); }
   static double r() { return kMicroBore_m / nano_->machine.bore_m; }
 
   // Cell by cell, the clamped fills (what a cell holds at reference density up to the compression) agree.
@@ -63,7 +57,7 @@ class SimilarMachines : public ::testing::Test {
   static std::unique_ptr<ProcessRun> process_;
   static std::unique_ptr<TargetScrew> target_;
   static ScaleInput input_;
-  static std::map<std::pair<double, double>, std::unique_ptr<ProcessRun>> runs_;
+  static std::unique_ptr<TargetRuns> runs_;
 };
 
 std::unique_ptr<ElementLibrary> SimilarMachines::nano_, SimilarMachines::micro_;
@@ -71,7 +65,7 @@ std::unique_ptr<ScrewConfig> SimilarMachines::cfg_;
 std::unique_ptr<ProcessRun> SimilarMachines::process_;
 std::unique_ptr<TargetScrew> SimilarMachines::target_;
 ScaleInput SimilarMachines::input_;
-std::map<std::pair<double, double>, std::unique_ptr<ProcessRun>> SimilarMachines::runs_;
+std::unique_ptr<TargetRuns> SimilarMachines::runs_;
 
 TEST_F(SimilarMachines, DerivedScrewMapsEveryElementToItsTwinAtDistanceZero) {
   ASSERT_EQ(target_->mapping.size(), cfg_->elements.size());

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <map>
 #include <memory>
 
 #include "onedmodel/scaleup_process.hpp"
@@ -21,30 +20,25 @@ TEST(RulesOnTheModel, SolvedRulesMeetTheirTargetsAndKeepTheFillProfile) {
   ProcessRun process(cfg, nano);
   const TargetScrew target = derive_target_screw(cfg, nano, micro);
   const ScaleInput in{nano.machine.bore_m, micro.machine.bore_m, cfg.op, process.metrics()};
-  std::map<std::pair<double, double>, std::unique_ptr<ProcessRun>> runs;
-  const auto run_at = [&](const OperatingPoint& op) -> ProcessRun& {
-    auto& slot = runs[{op.feed_kg_s, op.speed_rev_s}];
-    if (!slot) slot = std::make_unique<ProcessRun>(config_at(target, op), micro);
-    return *slot;
-  };
-  const MetricsAt simulate = [&](const OperatingPoint& op) { return run_at(op).metrics(); };
+  TargetRuns runs(target, micro);
+  const MetricsAt simulate = runs.metrics();
 
-  const ProcessRun& base = run_at(propose(ScaleRule::equal_vstar, in, simulate).op);
+  const ProcessRun& base = runs.at(propose(ScaleRule::equal_vstar, in, simulate).op);
   // The double-flighted elements put less energy into each kg at the same V* and speed.
   ASSERT_LT(base.profiles().sme_J_per_kg, 0.9 * process.profiles().sme_J_per_kg);
 
   const Proposal sme = propose(ScaleRule::equal_sme, in, simulate);
-  const ProcessRun& at_sme = run_at(sme.op);
+  const ProcessRun& at_sme = runs.at(sme.op);
   EXPECT_NEAR(at_sme.profiles().sme_J_per_kg / process.profiles().sme_J_per_kg, 1.0, 1e-6);
   EXPECT_NEAR(sme.op.speed_rev_s / (cfg.op.speed_rev_s * process.profiles().sme_J_per_kg / base.profiles().sme_J_per_kg),
               1.0, 1e-6);
 
   const Proposal rt = propose(ScaleRule::equal_residence_time, in, simulate);
-  const ProcessRun& at_rt = run_at(rt.op);
+  const ProcessRun& at_rt = runs.at(rt.op);
   EXPECT_NEAR(at_rt.profiles().mean_residence_s / process.profiles().mean_residence_s, 1.0, 1e-6);
   EXPECT_LE(rt.simulations, 10);
 
-  const ProcessRun& at_tip = run_at(propose(ScaleRule::equal_tip_speed, in, simulate).op);
+  const ProcessRun& at_tip = runs.at(propose(ScaleRule::equal_tip_speed, in, simulate).op);
   for (const ProcessRun* other : {&at_sme, &at_rt, &at_tip})
     for (std::size_t i = 0; i < base.screw().cells(); ++i)
       EXPECT_NEAR(std::min(other->profiles().fill[i], 1.0), std::min(base.profiles().fill[i], 1.0), 1e-6) << "cell " << i;
