@@ -33,22 +33,23 @@ Proposal solve_speed(ScaleRule rule, const ScaleInput& in, const MetricsAt& simu
   const double goal = in.from_metrics.*t.metric;
   Proposal p;
   p.rule = rule;
-  const auto g = [&](double x) {
+  // The speed of each run is kept as evaluated, so the answer is exactly one of the runs (the first at n1 itself).
+  const auto g = [&](double n) {
     ++p.simulations;
-    const double r = std::log(simulate(at_equal_vstar(in, std::exp(x))).*t.metric / goal);
-    spdlog::debug("{}: n = {:.12g} rpm, ln(metric/target) = {:.3e}", rule_name(rule), 60.0 * std::exp(x), r);
+    const double r = std::log(simulate(at_equal_vstar(in, n)).*t.metric / goal);
+    spdlog::debug("{}: n = {:.12g} rpm, ln(metric/target) = {:.3e}", rule_name(rule), 60.0 * n, r);
     return r;
   };
-  double x0 = std::log(in.from.speed_rev_s), g0 = g(x0);
-  double best_x = x0, best_g = g0;
+  double x0 = std::log(in.from.speed_rev_s), g0 = g(in.from.speed_rev_s);
+  double best_n = in.from.speed_rev_s, best_g = g0;
   double x1 = x0 - g0 / t.slope;
   while (std::abs(best_g) > in.tolerance) {
     if (p.simulations >= kMaxSimulations)
       throw std::runtime_error(fmt::format("rule {}: the {} is still {:.3g} (relative) off after {} 1-D model runs",
                                            rule_name(rule), t.what, best_g, p.simulations));
-    const double g1 = g(x1);
+    const double n_try = std::exp(x1), g1 = g(n_try);
     if (std::abs(g1) < std::abs(best_g)) {
-      best_x = x1;
+      best_n = n_try;
       best_g = g1;
     }
     const double slope = (g1 - g0) / (x1 - x0);
@@ -58,13 +59,13 @@ Proposal solve_speed(ScaleRule rule, const ScaleInput& in, const MetricsAt& simu
     if (!(slope * t.slope > 0.0)) {
       if (std::abs(best_g) < kNoiseFactor * in.tolerance) break;
       throw std::runtime_error(fmt::format("rule {}: the {} is not monotonic in the speed at fixed V* near {:.4g} rpm",
-                                           rule_name(rule), t.what, 60.0 * std::exp(x1)));
+                                           rule_name(rule), t.what, 60.0 * n_try));
     }
     x0 = x1;
     g0 = g1;
     x1 -= g1 / slope;
   }
-  p.op = at_equal_vstar(in, std::exp(best_x));
+  p.op = at_equal_vstar(in, best_n);
   p.residual = std::abs(best_g);
   return p;
 }

@@ -131,7 +131,7 @@ TEST_F(SimilarMachines, EqualTipSpeedScalesSpeedByTheBoreRatioAtEqualVstar) {
 TEST_F(SimilarMachines, EqualSmeAndEqualResidenceTimeKeepTheSpeed) {
   for (const ScaleRule rule : {ScaleRule::equal_sme, ScaleRule::equal_residence_time}) {
     const Proposal p = proposal(rule);
-    EXPECT_NEAR(p.op.speed_rev_s / cfg_->op.speed_rev_s, 1.0, 1e-6) << rule_name(rule);
+    EXPECT_EQ(p.op.speed_rev_s, cfg_->op.speed_rev_s) << rule_name(rule);  // the first run, at n1 itself
     EXPECT_NEAR(p.op.feed_kg_s / (cfg_->op.feed_kg_s * std::pow(r(), 3)), 1.0, 1e-6) << rule_name(rule);
     EXPECT_LE(p.residual, 1e-6) << rule_name(rule);
     EXPECT_EQ(p.simulations, 1) << rule_name(rule);
