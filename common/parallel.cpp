@@ -1,8 +1,8 @@
 #include "common/parallel.hpp"
 
-#include <mpi.h>
-
 #include <cstdlib>
+#include <limits>
+#include <stdexcept>
 
 namespace tsesim {
 
@@ -16,6 +16,22 @@ bool mpi_active() {
 void finalize_at_exit() {
   if (mpi_active()) MPI_Finalize();
 }
+
+MPI_Comm g_solver_comm = MPI_COMM_WORLD;
+
+int rank_in(MPI_Comm comm) {
+  if (!mpi_active()) return 0;
+  int r = 0;
+  MPI_Comm_rank(comm, &r);
+  return r;
+}
+
+int size_of(MPI_Comm comm) {
+  if (!mpi_active()) return 1;
+  int s = 1;
+  MPI_Comm_size(comm, &s);
+  return s;
+}
 }  // namespace
 
 void ensure_mpi() {
@@ -25,18 +41,33 @@ void ensure_mpi() {
   std::atexit(finalize_at_exit);
 }
 
-int mpi_rank() {
-  if (!mpi_active()) return 0;
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
+int mpi_rank() { return rank_in(MPI_COMM_WORLD); }
+int mpi_size() { return size_of(MPI_COMM_WORLD); }
 
-int mpi_size() {
-  if (!mpi_active()) return 1;
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
+void set_solver_communicator(MPI_Comm comm) { g_solver_comm = comm; }
+MPI_Comm solver_communicator() { return g_solver_comm; }
+int solver_rank() { return rank_in(g_solver_comm); }
+int solver_size() { return size_of(g_solver_comm); }
+
+std::vector<std::string> allgather_strings(const std::string& mine) {
+  const int ranks = mpi_size();
+  if (ranks == 1) return {mine};
+  if (mine.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error("allgather_strings: a message above 2 GiB");
+  const int length = static_cast<int>(mine.size());
+  std::vector<int> lengths(ranks), displs(ranks);
+  MPI_Allgather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  long total = 0;
+  for (int r = 0; r < ranks; ++r) {
+    displs[r] = static_cast<int>(total);
+    total += lengths[r];
+  }
+  if (total > std::numeric_limits<int>::max()) throw std::runtime_error("allgather_strings: messages above 2 GiB");
+  std::string all(static_cast<std::size_t>(total), '\0');
+  MPI_Allgatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), displs.data(), MPI_CHAR, MPI_COMM_WORLD);
+  std::vector<std::string> out(ranks);
+  for (int r = 0; r < ranks; ++r) out[r] = all.substr(displs[r], lengths[r]);
+  return out;
 }
 
 }  // namespace tsesim

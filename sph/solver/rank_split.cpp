@@ -8,7 +8,8 @@
 
 namespace tsesim::sph {
 
-RankSplit::RankSplit() : ranks_(mpi_size()), rank_(mpi_rank()), counts_(ranks_), displs_(ranks_) {}
+// The ranks of the solver communicator: all of them, or one alone when a campaign runs one simulation per rank.
+RankSplit::RankSplit() : ranks_(solver_size()), rank_(solver_rank()), counts_(ranks_), displs_(ranks_) {}
 
 std::pair<int, int> RankSplit::cells_of(const CellGrid& grid, int rank) const {
   if (ranks_ == 1) return {0, grid.cells()};
@@ -44,7 +45,7 @@ void RankSplit::gather_rates(const CellGrid& grid, Particles& p) {
     buffer_[4 * i + 3] = p.az[i];
   }
   MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, buffer_.data(), counts_.data(), displs_.data(), MPI_DOUBLE,
-                 MPI_COMM_WORLD);
+                 solver_communicator());
   for (std::size_t i = 0; i < n; ++i) {
     p.drho[i] = buffer_[4 * i];
     p.ax[i] = buffer_[4 * i + 1];
@@ -56,13 +57,13 @@ void RankSplit::gather_rates(const CellGrid& grid, Particles& p) {
 bool RankSplit::any(bool flag) const {
   if (ranks_ == 1) return flag;
   int v = flag ? 1 : 0;
-  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_MAX, solver_communicator());
   return v != 0;
 }
 
 void RankSplit::sum(double* data, int n) const {
   if (ranks_ == 1) return;
-  MPI_Allreduce(MPI_IN_PLACE, data, n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, data, n, MPI_DOUBLE, MPI_SUM, solver_communicator());
 }
 
 }  // namespace tsesim::sph
