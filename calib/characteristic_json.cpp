@@ -1,13 +1,20 @@
 #include "calib/characteristic_json.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace tsesim::calib {
 namespace {
 
+// A value that is not finite is written anyway (as null), so that the loader rejects it; a standard error or an
+// R^2 that is not finite (too few points to know it; a constant power has no slope to explain) is left out.
 void put(nlohmann::json& j, const char* name, const Estimate& e) {
   j[name] = e.value;
-  j[std::string(name) + "_stderr"] = e.stderr_value;
+  if (std::isfinite(e.stderr_value)) j[std::string(name) + "_stderr"] = e.stderr_value;
+}
+
+void put_if_finite(nlohmann::json& j, const char* name, double v) {
+  if (std::isfinite(v)) j[name] = v;
 }
 
 }  // namespace
@@ -24,8 +31,8 @@ nlohmann::json characteristic_json(const Characteristic& c) {
     put(j, "B1", c.B1);
     put(j, "B2", c.B2);
   }
-  j["r2_pressure"] = c.r2_pressure;
-  j["r2_power"] = c.r2_power;
+  put_if_finite(j, "r2_pressure", c.r2_pressure);
+  put_if_finite(j, "r2_power", c.r2_power);
   j["points"] = c.points;
   return j;
 }

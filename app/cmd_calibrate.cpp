@@ -1,0 +1,261 @@
+// tsesim calibrate: the SPH calibration campaign of a machine's elements (issue 6) and the element library it
+// gives: operating points per element (calib/campaign_plan), runs cached and resumed (calib/run_cache), spread over
+// MPI ranks under mpirun, characteristic fits, left-handed twins by mirror symmetry, plots, and the library written
+// atomically once the 1-D model's loader accepts it.
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
+
+#include "app/command.hpp"
+#include "calib/calibration_plots.hpp"
+#include "calib/element_point_runner.hpp"
+#include "calib/element_selection.hpp"
+#include "calib/library_trends.hpp"
+#include "calib/library_writer.hpp"
+#include "calib/mirror.hpp"
+#include "common/config.hpp"
+#include "common/errors.hpp"
+#include "common/output.hpp"
+#include "common/parallel.hpp"
+#include "tsesim_version.hpp"
+
+namespace tsesim::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return json::parse(in);
+}
+
+class CalibrateCommand : public Command {
+ public:
+  void configure(CLI::App& sub) override {
+    sub.add_option("--machine", machine_, "Machine (configs/machines/<name>.json), e.g. nano16")->required();
+    sub.add_option("--elements", elements_, "Elements to calibrate, comma separated; <ID>-LH is derived from <ID> "
+                                            "by mirror symmetry (default: the machine's whole catalog)")
+        ->delimiter(',');
+    sub.add_option("--cache", cache_, "Folder of finished runs (default configs/library/runs/<machine>)");
+    sub.add_option("--output", output_, "Library file (default configs/library/<machine>.json)");
+    sub.add_option("-o,--plots-dir", plots_, "Folder for plots and run.json (default out/calibrate-<machine>)");
+    dx_opt_ = sub.add_option("--dx-mm", dx_mm_, "Particle spacing [mm]")->check(CLI::PositiveNumber);
+    sub.add_option("--element-dx-mm", element_dx_, "Spacing of one element, ID=MM (repeatable), e.g. C15-SG=0.10");
+    sub.add_option("--sound-speed-m-s", sound_speed_, "Artificial speed of sound c [m/s]")->check(CLI::PositiveNumber);
+    tol_opt_ = sub.add_option("--tol", tol_, "Stop a run when stderr/|mean| of V* and P* is below this")
+                   ->check(CLI::PositiveNumber);
+    rev_opt_ = sub.add_option("--max-rev", max_rev_, "Revolutions at most per characteristic run")
+                   ->check(CLI::PositiveNumber);
+    points_opt_ = sub.add_option("--points", points_, "Operating points per element (at least 3 for a conveying "
+                                                      "element, 2 for a flow-neutral one)")
+                      ->check(CLI::Range(2, 20));
+    sub.add_flag("--mixing", mixing_, "Run each element's mixing run (tracers) unless cached; without it the k values "
+                                      "of cached mixing runs are kept");
+    sub.add_flag("--quick", quick_, "Coarse and loose, for trying things: dx 0.3 mm, tol 0.1, 0.5 rev, 3 points, "
+                                    "1 mixing rev; writes under out/, never the shipped library");
+    sub.add_flag("--partial", partial_, "Write the library even when some elements failed, listing them");
+    sub.add_flag("--check-mirror", check_mirror_, "Also simulate each requested -LH element that has a config and "
+                                                  "compare it with its mirrored twin");
+  }
+
+  int run(const Context& ctx) override {
+    ensure_mpi();
+    // Each rank runs whole element simulations of its own (calib/campaign.hpp).
+    if (mpi_size() > 1) set_solver_communicator(MPI_COMM_SELF);
+    apply_quick();
+    const fs::path root = config::config_root();
+    const auto catalog = calib::machine_catalog(root, machine_);
+    const auto sel = calib::select_elements(elements_.empty() ? catalog : elements_, catalog, check_mirror_);
+    const fs::path default_library = root / "library" / (machine_ + ".json");
+    const std::string tag = machine_ + (quick_ ? "-quick" : "");
+    const fs::path plots = plots_.empty() ? default_output_dir("calibrate", tag) : fs::path(plots_);
+    const fs::path output = !output_.empty() ? fs::path(output_) : quick_ ? plots / "library.json" : default_library;
+    const fs::path shipped_cache = root / "library" / "runs" / machine_;
+    const fs::path cache_dir = !cache_.empty() ? fs::path(cache_) : quick_ ? plots / "runs" : shipped_cache;
+    if (quick_ && fs::weakly_canonical(output) == fs::weakly_canonical(default_library))
+      throw InputError(fmt::format("--quick never writes the shipped library {}", default_library.string()));
+    if (quick_ && fs::weakly_canonical(cache_dir) == fs::weakly_canonical(shipped_cache))
+      throw InputError(fmt::format("--quick never writes into the shipped run cache {}", shipped_cache.string()));
+
+    // The simulated elements: geometry, config, run options, plan task.
+    std::vector<calib::ElementRunSetup> setups;
+    std::vector<calib::ElementTask> tasks;
+    std::vector<json> configs;
+    const auto dx_of = element_dx();
+    for (const auto& id : sel.simulate) {
+      const std::string ref = machine_ + "/" + id;
+      auto g = geometry::ElementGeometry::load(ref);
+      sph::ElementRunOptions o;
+      o.sound_speed = sound_speed_;
+      o.dx = (dx_of.count(id) ? dx_of.at(id) : dx_mm_) * 1e-3;
+      const auto& e = g.element();
+      const bool neutral = calib::is_flow_neutral(
+          e.type == geometry::ElementType::conveying ? calib::ElementKind::conveying : calib::ElementKind::kneading,
+          e.stagger * 180.0 / std::numbers::pi, g.machine().flights);
+      tasks.push_back({id, neutral, calib::estimated_conductance(g),
+                       o.density * g.machine().barrel_bore / (o.viscosity * o.speed_rps), mixing_});
+      configs.push_back(read_json(config::resolve(ref, "elements")));
+      setups.push_back({ref, std::move(g), o});
+    }
+    for (const auto& [id, unused] : dx_of)
+      if (std::find(sel.simulate.begin(), sel.simulate.end(), id) == sel.simulate.end())
+        throw InputError(fmt::format("--element-dx-mm {}: the element is not simulated in this campaign", id));
+
+    if (is_output_rank())
+      spdlog::info("calibrating {} ({} simulated: {}) on {} rank(s); cache {}", fmt::join(sel.library, ", "),
+                   sel.simulate.size(), fmt::join(sel.simulate, ", "), mpi_size(), cache_dir.string());
+    sph::ElementRunControl control;
+    control.tolerance.relative = tol_;
+    control.max_revolutions = max_rev_;
+    control.mixing_revolutions = mixing_rev_;
+    calib::ElementPointRunner runner(setups, control);
+    calib::RankLayout ranks{mpi_rank(), mpi_size(), allgather_strings};
+    calib::PlanRule rule;
+    rule.points = points_;
+    const auto results = calib::run_campaign(tasks, rule, calib::RunCache(cache_dir), runner.runner(), ranks);
+
+    // Fits of the simulated elements, then the library's list with the mirrored twins.
+    std::map<std::string, calib::CalibratedElement> done;
+    std::vector<std::string> failures;
+    calib::Failure worst = calib::Failure::none;
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      if (!results[i].ok()) {
+        failures.push_back(results[i].message);
+        worst = worse(worst, results[i].failure);
+        continue;
+      }
+      try {
+        done.emplace(tasks[i].name, calib::calibrate_element(tasks[i].name, setups[i].geometry, configs[i], results[i],
+                                                             tasks[i].neutral, results[i].points.front().inputs));
+      } catch (const std::exception& e) {  // e.g. points that do not fix a line
+        failures.push_back(fmt::format("{}: the fit failed: {}", tasks[i].name, e.what()));
+        worst = worse(worst, calib::Failure::internal);
+      }
+    }
+    std::vector<calib::CalibratedElement> library;
+    std::vector<std::string> missing;
+    for (const auto& id : sel.library) {
+      const auto twin = sel.mirrored_from.find(id);
+      if (twin == sel.mirrored_from.end()) {
+        if (done.count(id)) library.push_back(done.at(id)); else missing.push_back(id);
+        continue;
+      }
+      if (!done.count(twin->second)) {
+        missing.push_back(id);
+        continue;
+      }
+      auto lh = calib::mirrored_element(done.at(twin->second), id, left_config(root, id, configs, sel, twin->second));
+      if (done.count(id)) {  // simulated too (--check-mirror)
+        lh.provenance["mirror_check"] = calib::mirror_check(done.at(id), lh);
+        if (is_output_rank())
+          spdlog::info("mirror check {} (simulated) against {} mirrored: {}", id, twin->second,
+                       lh.provenance["mirror_check"].dump());
+      }
+      library.push_back(std::move(lh));
+    }
+
+    std::vector<calib::CalibratedElement> plotted;
+    for (const auto& [id, e] : done) plotted.push_back(e);
+    RunFolder folder(plots, "calibrate", ctx.command_line);
+    calib::write_calibration_plots(folder, plotted);
+    const bool write = !library.empty() && (missing.empty() || partial_);
+    json lib;
+    if (write) {
+      json prov{{"command_line", ctx.command_line}, {"tsesim_version", kVersion},  {"git_revision", kGitRevision},
+                {"date_utc", utc_now_iso()},        {"cache", cache_dir.string()}, {"mpi_ranks", mpi_size()},
+                {"quick", quick_}};
+      if (!missing.empty()) prov["missing"] = missing;
+      if (quick_) prov["note"] = "QUICK calibration (coarse, loose): for trying things, not a calibrated library";
+      lib = calib::library_json(setups.front().geometry.machine(), library, prov);
+      if (is_output_rank()) {
+        calib::write_library(output, lib);
+        std::fputs(calib::library_table(lib).c_str(), stdout);
+        spdlog::info("wrote {}{}", output.string(),
+                     missing.empty() ? "" : fmt::format(" WITHOUT {} (--partial)", fmt::join(missing, ", ")));
+      }
+    }
+    folder.finish({{"machine", machine_}, {"elements", sel.library}, {"simulated", sel.simulate},
+                   {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
+                   {"sound_speed_m_s", sound_speed_}, {"tol", tol_}, {"max_rev", max_rev_}, {"points", points_},
+                   {"mixing", mixing_}, {"quick", quick_}},
+                  {{"library_written", write}, {"missing", missing}, {"failures", failures}});
+    if (failures.empty() && missing.empty()) return 0;
+    const std::string what =
+        fmt::format("{}\n{}", fmt::join(failures, "\n"),
+                    write ? fmt::format("library written without {} (--partial)", fmt::join(missing, ", "))
+                          : fmt::format("library not written: {} not calibrated{}", fmt::join(missing, ", "),
+                                        library.empty() ? "" : " (--partial writes the rest)"));
+    if (!is_output_rank()) return exit_code(worst);
+    if (worst == calib::Failure::unstable) throw UnstableRunError(what);
+    if (worst == calib::Failure::input) throw InputError(what);
+    throw std::runtime_error(what);
+  }
+
+ private:
+  // Unstable beats bad input beats internal: the exit code says the most specific thing.
+  static int severity(calib::Failure f) {
+    return f == calib::Failure::unstable ? 3 : f == calib::Failure::input ? 2 : f == calib::Failure::internal ? 1 : 0;
+  }
+  static calib::Failure worse(calib::Failure a, calib::Failure b) { return severity(b) > severity(a) ? b : a; }
+  static int exit_code(calib::Failure f) {
+    return f == calib::Failure::unstable ? kExitUnstable : f == calib::Failure::input ? kExitInputError : 1;
+  }
+
+  void apply_quick() {
+    if (!quick_) return;
+    if (!dx_opt_->count()) dx_mm_ = 0.3;
+    if (!tol_opt_->count()) tol_ = 0.1;
+    if (!rev_opt_->count()) max_rev_ = 0.5;
+    if (!points_opt_->count()) points_ = 3;
+    mixing_rev_ = 1.0;
+  }
+
+  std::map<std::string, double> element_dx() const {
+    std::map<std::string, double> m;
+    for (const auto& s : element_dx_) {
+      const auto eq = s.find('=');
+      double v = 0.0;
+      try {
+        v = eq == std::string::npos ? 0.0 : std::stod(s.substr(eq + 1));
+      } catch (const std::exception&) {
+      }
+      if (eq == std::string::npos || eq == 0 || !(v > 0.0))
+        throw InputError(fmt::format("--element-dx-mm \"{}\": expected ID=MM with a positive spacing in mm", s));
+      m[s.substr(0, eq)] = v;
+    }
+    return m;
+  }
+
+  // The geometry of a left-handed twin: its own config when it has one, else the twin's with the hand turned.
+  json left_config(const fs::path& root, const std::string& id, const std::vector<json>& configs,
+                   const calib::ElementSelection& sel, const std::string& twin) const {
+    const fs::path own = root / "elements" / machine_ / (id + ".json");
+    if (fs::is_regular_file(own)) return read_json(own);
+    const auto i = std::find(sel.simulate.begin(), sel.simulate.end(), twin) - sel.simulate.begin();
+    json c = configs[i];
+    c["name"] = id;
+    c["hand"] = c.value("hand", "right") == "right" ? "left" : "right";
+    c["note"] = fmt::format("the mirror image of {} (no config of its own)", twin);
+    return c;
+  }
+
+  std::string machine_, cache_, output_, plots_;
+  std::vector<std::string> elements_, element_dx_;
+  // The defaults are the element run's own (thesis §3.3.3).
+  double dx_mm_ = sph::ElementRunOptions{}.dx * 1e3, sound_speed_ = sph::ElementRunOptions{}.sound_speed;
+  double tol_ = sph::ElementRunControl{}.tolerance.relative, max_rev_ = sph::ElementRunControl{}.max_revolutions;
+  double mixing_rev_ = sph::ElementRunControl{}.mixing_revolutions;
+  int points_ = 4;
+  bool mixing_ = false, quick_ = false, partial_ = false, check_mirror_ = false;
+  CLI::Option *dx_opt_ = nullptr, *tol_opt_ = nullptr, *rev_opt_ = nullptr, *points_opt_ = nullptr;
+};
+
+}  // namespace
+TSESIM_REGISTER_COMMAND(CalibrateCommand, "calibrate", 50, "SPH calibration campaign of a machine's elements -> element library");
+}  // namespace tsesim::app

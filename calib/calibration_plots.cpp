@@ -1,0 +1,123 @@
+#include "calib/calibration_plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "common/plot.hpp"
+#include "sph/scene/element_run.hpp"
+
+namespace tsesim::calib {
+namespace {
+
+double value_or_nan(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
+}
+
+// "?" is gnuplot's missing value (set datafile missing).
+std::string cell(double v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : "?"; }
+
+double pressure_of(const Characteristic& c, double v) {
+  return c.neutral ? -c.A0.value * v : c.A2.value * (1.0 - v / c.A1.value);
+}
+double power_of(const Characteristic& c, double v) {
+  return c.neutral ? c.B0.value : c.B2.value * (1.0 - v / c.B1.value);
+}
+
+// One block per element (gnuplot `index`), blocks apart by two blank lines.
+void write_data(RunFolder& folder, const std::vector<const CalibratedElement*>& shown) {
+  std::string pts = "# V_star,V_star_stderr,dp_star,P_star,P_star_stderr,P_pump_star,efficiency\n";
+  std::string lines = "# V_star,dp_star,P_star,P_pump_star,efficiency\n";
+  for (const auto* e : shown) {
+    pts += fmt::format("# {}\n", e->name);
+    double lo = 0.0, hi = 0.0;
+    for (const auto& p : e->fit_points) {
+      const double v = value_or_nan(p, "V_star"), dp = value_or_nan(p, "dp_star"), P = value_or_nan(p, "P_star");
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+      pts += fmt::format("{},{},{},{},{},{},{}\n", cell(v), cell(value_or_nan(p, "V_star_stderr")), cell(dp), cell(P),
+                         cell(value_or_nan(p, "P_star_stderr")), cell(v * dp), cell(P != 0.0 ? v * dp / P : NAN));
+    }
+    pts += "\n\n";
+    lines += fmt::format("# {}\n", e->name);
+    const double margin = 0.05 * (hi - lo);
+    for (int i = 0; i <= 60; ++i) {
+      const double v = lo - margin + (hi - lo + 2.0 * margin) * i / 60.0;
+      const double dp = pressure_of(e->characteristic, v), P = power_of(e->characteristic, v);
+      lines += fmt::format("{},{},{},{},{}\n", cell(v), cell(dp), cell(P), cell(v * dp), cell(P != 0.0 ? v * dp / P : NAN));
+    }
+    lines += "\n\n";
+  }
+  folder.write_text("characteristic_points.csv", pts);
+  folder.write_text("characteristic_lines.csv", lines);
+}
+
+// Points (with the error bars `errors`) and fitted lines of every element, one colour each.
+std::string layer(std::size_t n, const std::string& point_cols, const std::string& style, const std::string& line_cols) {
+  return fmt::format(
+      "plot for [i=0:{0}] 'characteristic_points.csv' index i u {1} w {2} pt 7 lc (i+1) t word(names, i+1), \\\n"
+      "     for [i=0:{0}] 'characteristic_lines.csv' index i u {3} w l lw 2 lc (i+1) notitle\n",
+      n - 1, point_cols, style, line_cols);
+}
+
+void write_mixing_plot(RunFolder& folder, const std::vector<const CalibratedElement*>& shown) {
+  std::string csv = "element";
+  for (const char* kind : sph::kTracerKinds) csv += fmt::format(",k_{0},k_{0}_stderr", kind);
+  csv += "\n";
+  bool any = false;
+  for (const auto* e : shown) {
+    csv += e->name;
+    for (const char* kind : sph::kTracerKinds) {
+      const std::string key = fmt::format("k_{}", kind);
+      any = any || e->mixing.contains(key);
+      csv += fmt::format(",{},{}", cell(value_or_nan(e->mixing, key.c_str())),
+                         cell(value_or_nan(e->mixing, (key + "_stderr").c_str())));
+    }
+    csv += "\n";
+  }
+  if (!any) return;
+  folder.write_text("mixing_rates.csv", csv);
+  render_plot(folder, "mixing_rates",
+              "set datafile separator ','\nset datafile missing '?'\nset key top left autotitle columnhead\n"
+              "set style data histograms\nset style histogram errorbars gap 2 lw 1\nset style fill solid 0.6 border -1\n"
+              "set yrange [0:*]\nset ylabel 'long-term segregation rate k (1/rev)'\n"
+              "set title 'distributive mixing: S = S0 exp(-k N), last segment of the decay fit'\n"
+              "plot 'mixing_rates.csv' u 2:3:xtic(1) t 'axial', '' u 4:5 t 'cross', '' u 6:7 t 'quarter'\n");
+}
+
+}  // namespace
+
+void write_calibration_plots(RunFolder& folder, std::span<const CalibratedElement> elements) {
+  std::vector<const CalibratedElement*> shown;
+  std::string names;
+  for (const auto& e : elements)
+    if (!e.derived) {
+      shown.push_back(&e);
+      names += (names.empty() ? "" : " ") + e.name;
+    }
+  if (shown.empty()) return;
+  write_data(folder, shown);
+  const std::string head = fmt::format(
+      "set datafile separator ','\nset datafile missing '?'\nnames = '{}'\nset key outside right\nset grid\n"
+      "set xzeroaxis lt -1\nset yzeroaxis lt -1\nset xlabel 'V* = Vdot/(n D^3)'\n",
+      names);
+  const std::size_t n = shown.size();
+  render_plot(folder, "pressure_characteristic",
+              head + "set ylabel 'dp* = dp D/(eta n L)'\nset title 'pressure characteristic dp* = A2 (1 - V*/A1)'\n" +
+                  layer(n, "1:3:2", "xerrorbars", "1:2"));
+  render_plot(folder, "power_characteristic",
+              head + "set ylabel 'P* = P/(eta n^2 L D^2)'\nset title 'power characteristic P* = B2 (1 - V*/B1)'\n" +
+                  layer(n, "1:4:2:5", "xyerrorbars", "1:3"));
+  render_plot(folder, "pumping_efficiency",
+              head + "set multiplot layout 2,1\nset ylabel 'P*_pump = V* dp*'\nset title 'pumping power (Eq. 2.9)'\n" +
+                  layer(n, "1:6", "points", "1:4") +
+                  // Only pumping (0 < V* < A1) has an efficiency; elsewhere P*_pump < 0.
+                  "set yrange [0:*]\nset ylabel 'eta_e = P*_pump / P*'\nset title 'pumping efficiency (Eq. 2.13)'\n" +
+                  layer(n, "1:7", "points", "1:5") + "unset multiplot\n",
+              1000, 1100);
+  write_mixing_plot(folder, shown);
+}
+
+}  // namespace tsesim::calib

@@ -1,0 +1,191 @@
+#include "calib/campaign.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "calib/run_summary.hpp"
+#include "common/errors.hpp"
+
+namespace tsesim::calib {
+namespace {
+
+struct Request {
+  std::size_t task;
+  double fz;
+  bool mixing;
+};
+
+std::string describe(const ElementTask& t, const Request& q) {
+  return fmt::format("{}{} f_z = {:g} m/s2", t.name, q.mixing ? " mixing run," : "", q.fz);
+}
+
+void log_point(const ElementTask& t, const Request& q, const PointResult& r) {
+  if (r.failure != Failure::none) {
+    spdlog::error("{}: {}", describe(t, q), r.message);
+    return;
+  }
+  if (r.summary.is_null()) return;  // a mixing run that is neither cached nor asked for
+  const auto p = read_run_point(r.summary, r.file);
+  spdlog::info("{}: V* = {:.5g} ± {:.2g}, dp* = {:.5g}, P* = {:.5g} ± {:.2g}  ({:.2f} rev, {:.0f} s{}){}", describe(t, q),
+               p.v_star, p.v_star_stderr, p.dp_star, p.p_star, p.p_star_stderr, p.revolutions, p.wall_time_s,
+               p.converged ? "" : ", NOT converged", r.cached ? "  [cached]" : "");
+}
+
+// One point on this rank: from the cache, or run and cached. Any failure is recorded, never thrown, so that an
+// MPI rank whose run fails still takes part in the exchange.
+PointResult do_point(const ElementTask& t, const Request& q, const RunCache& cache, const PointRunner& runner) {
+  PointResult r;
+  r.fz = q.fz;
+  r.mixing = q.mixing;
+  const bool lookup_only = q.mixing && !t.run_mixing;
+  try {
+    try {
+      r.inputs = runner.inputs(q.task, q.fz, q.mixing);
+    } catch (const std::exception& e) {
+      if (!lookup_only) throw;
+      // A mixing run that cannot even be set up has no cache entry either; it was not asked for, so no failure.
+      spdlog::warn("{}: not looked up in the cache: {}", describe(t, q), e.what());
+      return r;
+    }
+    const nlohmann::json& in = r.inputs;
+    r.file = cache.file_name(in);
+    if (auto s = cache.find(in)) {
+      r.summary = std::move(*s);
+      r.cached = true;
+    } else if (!lookup_only) {
+      // Through text, so that a fresh run reads exactly as its cached copy will (non-finite errors become null).
+      nlohmann::json s = nlohmann::json::parse(runner.run(q.task, q.fz, q.mixing).dump());
+      try {
+        read_run_point(s, describe(t, q));
+      } catch (const config::ConfigError& e) {
+        throw std::runtime_error(fmt::format("the run reported no usable result: {}", e.what()));
+      }
+      // A mean over fewer than two periods (or windows) has no error, and over none is no measurement at all.
+      const auto periods = s.at("V_star_series").at("periods").get<long>();
+      if (periods < 2)
+        throw std::runtime_error(fmt::format("the run averaged {} period(s) after its start-up in {:.3g} revolutions, "
+                                             "too few for a standard error: allow more revolutions (--max-rev)",
+                                             periods, s.value("revolutions", 0.0)));
+      cache.store(in, s);
+      r.summary = std::move(s);
+    } else {
+      r.file.clear();
+    }
+  } catch (const UnstableRunError& e) {
+    r.failure = Failure::unstable;
+    r.message = e.what();
+  } catch (const InputError& e) {
+    r.failure = Failure::input;
+    r.message = e.what();
+  } catch (const std::exception& e) {
+    r.failure = Failure::internal;
+    r.message = e.what();
+  }
+  r.summary = r.failure == Failure::none ? r.summary : nlohmann::json();
+  log_point(t, q, r);
+  return r;
+}
+
+nlohmann::json to_json(std::size_t index, const PointResult& r) {
+  return {{"index", index},     {"fz", r.fz},         {"mixing", r.mixing},
+          {"inputs", r.inputs}, {"summary", r.summary}, {"file", r.file},
+          {"cached", r.cached}, {"failure", static_cast<int>(r.failure)}, {"message", r.message}};
+}
+
+PointResult from_json(const nlohmann::json& j) {
+  PointResult r;
+  r.fz = j.at("fz").get<double>();
+  r.mixing = j.at("mixing").get<bool>();
+  r.inputs = j.at("inputs");
+  r.summary = j.at("summary");
+  r.file = j.at("file").get<std::string>();
+  r.cached = j.at("cached").get<bool>();
+  r.failure = static_cast<Failure>(j.at("failure").get<int>());
+  r.message = j.at("message").get<std::string>();
+  return r;
+}
+
+// Runs this rank's share of a round and returns every rank's results, in round order, on every rank.
+std::vector<PointResult> run_round(std::span<const ElementTask> tasks, const std::vector<Request>& batch,
+                                   const RunCache& cache, const PointRunner& runner, const RankLayout& ranks) {
+  nlohmann::json mine = nlohmann::json::array();
+  for (std::size_t i = 0; i < batch.size(); ++i)
+    if (runs_on(i, ranks.rank, ranks.size)) mine.push_back(to_json(i, do_point(tasks[batch[i].task], batch[i], cache, runner)));
+  std::vector<PointResult> all(batch.size());
+  std::vector<bool> seen(batch.size(), false);
+  for (const auto& text : ranks.allgather(mine.dump()))
+    for (const auto& j : nlohmann::json::parse(text)) {
+      const auto i = j.at("index").get<std::size_t>();
+      all.at(i) = from_json(j);
+      seen[i] = true;
+    }
+  for (std::size_t i = 0; i < batch.size(); ++i)
+    if (!seen[i]) throw std::logic_error(fmt::format("campaign: no rank reported point {} of the round", i));
+  return all;
+}
+
+std::vector<PlanPoint> plan_points(const ElementCampaign& c) {
+  std::vector<PlanPoint> pts;
+  for (const auto& r : c.points) {
+    const auto p = read_run_point(r.summary, r.file);
+    pts.push_back({p.dp_star, p.v_star, p.v_star_stderr});
+  }
+  return pts;
+}
+
+}  // namespace
+
+double round_significant(double x, int digits) {
+  if (x == 0.0 || !std::isfinite(x)) return x;
+  const double scale = std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(std::abs(x)))));
+  return std::round(x * scale) / scale;
+}
+
+std::vector<ElementCampaign> run_campaign(std::span<const ElementTask> tasks, const PlanRule& rule,
+                                          const RunCache& cache, const PointRunner& runner, const RankLayout& ranks) {
+  std::vector<ElementCampaign> out(tasks.size());
+  std::vector<bool> open(tasks.size(), true);
+  for (bool first = true;; first = false) {
+    std::vector<Request> batch;
+    for (std::size_t t = 0; t < tasks.size(); ++t) {
+      if (!open[t]) continue;
+      const PlanStep step = plan_next(plan_points(out[t]), tasks[t].neutral, tasks[t].conductance, rule);
+      out[t].plan_note = step.note;
+      if (step.dp_star.empty()) {
+        open[t] = false;
+        if (ranks.rank == 0) spdlog::info("{}: {}", tasks[t].name, step.note);
+        continue;
+      }
+      std::string fzs;
+      for (double dp : step.dp_star) {
+        batch.push_back({t, round_significant(dp / tasks[t].dp_star_per_fz, 3), false});
+        fzs += fmt::format("{}{:g}", fzs.empty() ? "" : ", ", batch.back().fz);
+      }
+      if (ranks.rank == 0) spdlog::info("{}: {}: f_z = {} m/s2", tasks[t].name, step.note, fzs);
+      if (first) batch.push_back({t, 0.0, true});
+    }
+    if (batch.empty()) break;
+    const auto results = run_round(tasks, batch, cache, runner, ranks);
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      ElementCampaign& c = out[batch[i].task];
+      const PointResult& r = results[i];
+      if (r.mixing)
+        c.mixing = r;
+      else
+        c.points.push_back(r);
+      if (r.failure != Failure::none && c.ok()) {
+        c.failure = r.failure;
+        c.message = fmt::format("{}: {}", describe(tasks[batch[i].task], batch[i]), r.message);
+        open[batch[i].task] = false;
+      }
+    }
+    // A failed element keeps the points of its last round that did run, but plans no more.
+    for (std::size_t t = 0; t < tasks.size(); ++t)
+      if (!out[t].ok()) std::erase_if(out[t].points, [](const PointResult& r) { return r.summary.is_null(); });
+  }
+  return out;
+}
+
+}  // namespace tsesim::calib

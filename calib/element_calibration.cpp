@@ -1,0 +1,158 @@
+#include "calib/element_calibration.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "calib/mirror.hpp"
+#include "calib/run_summary.hpp"
+#include "common/output.hpp"
+#include "sph/scene/element_run.hpp"
+#include "tsesim_version.hpp"
+
+namespace tsesim::calib {
+namespace {
+
+// The summary fields a fit point keeps, beside its cache file.
+constexpr const char* kPointKeys[] = {"fz_m_s2", "V_star",   "V_star_stderr", "dp_star",     "P_star",
+                                      "P_star_stderr", "P_pump_star", "P_pump_star_stderr", "efficiency",
+                                      "converged", "revolutions", "wall_time_s", "dt_s", "stop_reason"};
+
+nlohmann::json fit_point(const PointResult& r) {
+  nlohmann::json p;
+  for (const char* k : kPointKeys)
+    if (r.summary.contains(k)) p[k] = r.summary[k];
+  p["cache_file"] = r.file;
+  return p;
+}
+
+double number_or_nan(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
+}
+
+}  // namespace
+
+nlohmann::json mixing_rates(const nlohmann::json& mixing_summary, std::string& notes) {
+  nlohmann::json k = nlohmann::json::object();
+  for (const char* kind : sph::kTracerKinds) {
+    const auto& segments = mixing_summary.at(kind).at("decay_fit").at("segments");
+    const double rate = segments.empty() ? std::nan("") : number_or_nan(segments.back(), "k");
+    if (!(rate >= 0.0)) {
+      notes += fmt::format("{}k_{} left out: {}. ", notes.empty() ? "" : " ", kind,
+                           segments.empty() ? "its decay fit has no segment (mixed to the floor at once, or too few samples)"
+                                            : fmt::format("the long-term rate {:.3g} is not >= 0", rate));
+      continue;
+    }
+    k[fmt::format("k_{}", kind)] = rate;
+    const double err = number_or_nan(segments.back(), "k_stderr");
+    if (std::isfinite(err)) k[fmt::format("k_{}_stderr", kind)] = err;
+  }
+  return k;
+}
+
+CalibratedElement calibrate_element(const std::string& name, const geometry::ElementGeometry& g,
+                                    const nlohmann::json& config, const ElementCampaign& c, bool neutral,
+                                    const nlohmann::json& settings) {
+  CalibratedElement e;
+  e.name = name;
+  e.type = g.element().type == geometry::ElementType::conveying ? "conveying" : "kneading";
+  e.hand = neutral ? "neutral" : g.element().hand > 0 ? "right" : "left";
+  const auto d = g.derived();
+  e.length_mm = d.length * 1e3;
+  e.A_free_mm2 = d.free_area * 1e6;
+  e.V_free_mm3 = d.free_volume * 1e9;
+  e.geometry = config;
+
+  std::vector<OperatingPoint> points;
+  double revolutions = 0.0, wall = 0.0, dt_min = INFINITY, dt_max = 0.0;
+  int unconverged = 0;
+  for (const auto& r : c.points) {
+    const auto p = read_run_point(r.summary, r.file);
+    points.push_back({p.v_star, p.dp_star, p.p_star, p.p_star_stderr, p.v_star_stderr});
+    e.fit_points.push_back(fit_point(r));
+    revolutions += p.revolutions;
+    wall += p.wall_time_s;
+    unconverged += p.converged ? 0 : 1;
+    const double dt = number_or_nan(r.summary, "dt_s");
+    dt_min = std::min(dt_min, dt);
+    dt_max = std::max(dt_max, dt);
+  }
+  e.characteristic = fit_characteristic(points, neutral);
+
+  const auto& first = c.points.front().summary;
+  auto& pv = e.provenance;
+  for (const char* k : {"dx_mm", "sound_speed_m_s", "background_pressure_Pa", "cell_length_mm", "particles"})
+    if (first.contains(k)) pv[k] = first[k];
+  pv["dt_s"] = {{"min", dt_min}, {"max", dt_max}};
+  pv["settings"] = settings;
+  pv["characteristic_runs"] = c.points.size();
+  pv["unconverged_runs"] = unconverged;
+  pv["plan"] = c.plan_note;
+  if (c.mixing && !c.mixing->summary.is_null()) {
+    const auto m = read_run_point(c.mixing->summary, c.mixing->file);
+    revolutions += m.revolutions;
+    wall += m.wall_time_s;
+    std::string notes;
+    e.mixing = mixing_rates(c.mixing->summary.at("mixing"), notes);
+    if (!notes.empty()) e.mixing["note"] = notes;
+    pv["mixing_run"] = {{"cache_file", c.mixing->file}, {"dx_mm", c.mixing->summary.value("dx_mm", 0.0)},
+                        {"cell_length_mm", c.mixing->summary.value("cell_length_mm", 0.0)},
+                        {"revolutions", m.revolutions}, {"mixing", c.mixing->summary.at("mixing")}};
+  }
+  pv["simulated_revolutions"] = revolutions;
+  pv["wall_time_s"] = wall;
+  pv["tsesim_version"] = kVersion;
+  pv["git_revision"] = kGitRevision;
+  pv["date_utc"] = utc_now_iso();
+  return e;
+}
+
+CalibratedElement mirrored_element(const CalibratedElement& twin, const std::string& name, const nlohmann::json& config) {
+  CalibratedElement e = twin;
+  e.name = name;
+  e.hand = twin.hand == "neutral" ? "neutral" : twin.hand == "right" ? "left" : "right";
+  e.geometry = config;
+  e.characteristic = mirror_to_other_hand(twin.characteristic);
+  for (auto& p : e.fit_points) {
+    for (const char* k : {"fz_m_s2", "V_star", "dp_star"})
+      if (p.contains(k) && p[k].is_number()) p[k] = -p[k].get<double>();
+    p["mirrored"] = true;
+  }
+  e.provenance = {{"derived_from", twin.name},
+                  {"rule", "mirror image z -> -z of the twin (calib/mirror.hpp): V*, dp*, f_z, A1, A2, B1 change sign; "
+                           "P*, B2, A0, B0, k and all standard errors stay"},
+                  {"twin_provenance", twin.provenance}};
+  e.derived = true;
+  return e;
+}
+
+nlohmann::json mirror_check(const CalibratedElement& simulated, const CalibratedElement& mirrored) {
+  const Characteristic& s = simulated.characteristic;
+  const Characteristic& m = mirrored.characteristic;
+  nlohmann::json out = nlohmann::json::object();
+  bool consistent = s.neutral == m.neutral;
+  const auto compare = [&](const char* key, const Estimate& a, const Estimate& b) {
+    const double diff = std::abs(a.value - b.value), sigma = std::hypot(a.stderr_value, b.stderr_value);
+    const double z = sigma > 0.0 ? diff / sigma : diff == 0.0 ? 0.0 : INFINITY;
+    out[key] = {{"simulated", a.value}, {"simulated_stderr", a.stderr_value}, {"mirrored", b.value},
+                {"mirrored_stderr", b.stderr_value}, {"difference_in_stderr", z}};
+    consistent = consistent && z < 3.0;
+  };
+  if (s.neutral && m.neutral) {
+    compare("A0", s.A0, m.A0);
+    compare("B0", s.B0, m.B0);
+  } else if (!s.neutral && !m.neutral) {
+    compare("A1", s.A1, m.A1);
+    compare("A2", s.A2, m.A2);
+    compare("B1", s.B1, m.B1);
+    compare("B2", s.B2, m.B2);
+  }
+  out["simulated"] = simulated.name;
+  out["mirrored_from"] = mirrored.provenance.value("derived_from", "");
+  out["consistent"] = consistent;
+  out["rule"] = "consistent when every coefficient differs by less than 3 combined standard errors";
+  return out;
+}
+
+}  // namespace tsesim::calib

@@ -1,0 +1,65 @@
+#include "calib/element_point_runner.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "sph/scene/element_report.hpp"
+
+namespace tsesim::calib {
+
+nlohmann::json control_json(const sph::ElementRunControl& c) {
+  nlohmann::json j{{"max_revolutions", c.max_revolutions},
+                   {"min_revolutions", c.min_revolutions},
+                   {"min_relaxation_times", c.min_relaxation_times},
+                   {"window_relaxation_times", c.window_relaxation_times},
+                   {"samples_per_window", c.samples_per_window},
+                   {"tolerance_relative", c.tolerance.relative},
+                   {"tolerance_absolute_V_star", c.tolerance.absolute},
+                   {"tolerance_min_periods", c.tolerance.min_periods}};
+  if (c.mixing)
+    j.update({{"tracer_start_revolutions", c.tracer_start_revolutions},
+              {"mixing_revolutions", c.mixing_revolutions},
+              {"box_mm", c.box_m * 1e3},
+              {"box_tolerance", c.box_tolerance},
+              {"segregation_samples_per_revolution", c.segregation_samples_per_revolution}});
+  return j;
+}
+
+ElementPointRunner::ElementPointRunner(std::vector<ElementRunSetup> elements, sph::ElementRunControl control)
+    : elements_(std::move(elements)), control_(control) {}
+
+ElementPointRunner::Point& ElementPointRunner::point(std::size_t task, double fz, bool mixing) {
+  if (last_ && last_->task == task && last_->fz == fz && last_->mixing == mixing) return *last_;
+  last_.reset();
+  const auto& e = elements_.at(task);
+  sph::ElementRunOptions o = e.options;
+  o.fz = fz;
+  o.cell_length = mixing ? e.geometry.derived().length : 0.0;
+  sph::ElementRunControl c = control_;
+  c.mixing = mixing;
+  last_.emplace(Point{task, fz, mixing, o, c, sph::make_element_scene(e.geometry, o)});
+  return *last_;
+}
+
+nlohmann::json ElementPointRunner::inputs(std::size_t task, double fz, bool mixing) {
+  const Point& p = point(task, fz, mixing);
+  nlohmann::json in = sph::element_run_inputs(elements_[task].element, p.scene, p.options, p.control);
+  in["control"] = control_json(p.control);
+  return in;
+}
+
+nlohmann::json ElementPointRunner::run(std::size_t task, double fz, bool mixing) {
+  const Point& p = point(task, fz, mixing);
+  const auto& e = elements_[task];
+  sph::Simulation sim(p.scene.setup);
+  spdlog::debug("{} f_z = {:g}: {} particles, dx = {:.4g} mm, dt = {:.3g} s", e.element, fz, sim.particles().size(),
+                p.scene.dx * 1e3, sim.dt());
+  const auto r = sph::run_element(sim, p.scene, e.geometry, p.options, p.control);
+  return sph::element_run_summary(e.element, p.scene, sim, p.options, p.control, r);
+}
+
+PointRunner ElementPointRunner::runner() {
+  return {[this](std::size_t t, double fz, bool mixing) { return inputs(t, fz, mixing); },
+          [this](std::size_t t, double fz, bool mixing) { return run(t, fz, mixing); }};
+}
+
+}  // namespace tsesim::calib

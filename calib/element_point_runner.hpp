@@ -1,0 +1,50 @@
+#pragma once
+// The campaign's PointRunner for real SPH element runs (sph/scene): one scene per point, built once for both the
+// cache lookup and the run. Characteristic runs simulate the element's shortest period; mixing runs the whole
+// element at f_z = 0 with tracers, as `tsesim element --mixing` does.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "calib/campaign.hpp"
+#include "sph/scene/element_run.hpp"
+
+namespace tsesim::calib {
+
+struct ElementRunSetup {
+  std::string element;  // <machine>/<ID>, what the cache inputs name
+  geometry::ElementGeometry geometry;
+  sph::ElementRunOptions options;  // fz and cell_length are set per point
+};
+
+// The run-control settings that change a result, for the cache inputs (element_run_inputs names only `mixing`);
+// a field added to ElementRunControl belongs here too, or a cached run could answer a request it does not match.
+nlohmann::json control_json(const sph::ElementRunControl& c);
+
+class ElementPointRunner {
+ public:
+  ElementPointRunner(std::vector<ElementRunSetup> elements, sph::ElementRunControl control);
+  nlohmann::json inputs(std::size_t task, double fz, bool mixing);
+  nlohmann::json run(std::size_t task, double fz, bool mixing);
+  // Bound to this object, which must outlive it.
+  PointRunner runner();
+
+ private:
+  struct Point {
+    std::size_t task;
+    double fz;
+    bool mixing;
+    sph::ElementRunOptions options;
+    sph::ElementRunControl control;
+    sph::ElementScene scene;
+  };
+  Point& point(std::size_t task, double fz, bool mixing);
+
+  std::vector<ElementRunSetup> elements_;
+  sph::ElementRunControl control_;
+  std::optional<Point> last_;  // the scene of the last point asked about
+};
+
+}  // namespace tsesim::calib

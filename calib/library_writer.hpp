@@ -1,0 +1,21 @@
+#pragma once
+// The element library document (configs/library/SCHEMA.md) from calibrated elements, and its writing: atomic, and
+// only after the new document has loaded through the 1-D model's own loader (onedmodel/element_library), so that a
+// library on disk is always one the model accepts and an interrupted or failed write leaves the old one in place.
+#include <filesystem>
+#include <span>
+
+#include <nlohmann/json.hpp>
+
+#include "calib/element_calibration.hpp"
+#include "sph/geometry/element_spec.hpp"
+
+namespace tsesim::calib {
+
+nlohmann::json library_json(const geometry::MachineSpec& machine, std::span<const CalibratedElement> elements,
+                            const nlohmann::json& provenance);
+
+// Throws InputError, writing nothing, when the document does not load as a library.
+void write_library(const std::filesystem::path& path, const nlohmann::json& library);
+
+}  // namespace tsesim::calib

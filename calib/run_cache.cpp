@@ -1,0 +1,70 @@
+#include "calib/run_cache.hpp"
+
+#include <cstdint>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "calib/run_summary.hpp"
+#include "common/config.hpp"
+#include "common/errors.hpp"
+#include "common/output.hpp"
+#include "tsesim_version.hpp"
+
+namespace tsesim::calib {
+
+namespace fs = std::filesystem;
+
+std::string inputs_hash(const nlohmann::json& inputs) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : inputs.dump()) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+RunCache::RunCache(fs::path dir) : dir_(std::move(dir)) {}
+
+std::string RunCache::file_name(const nlohmann::json& inputs) const {
+  std::string element = inputs.at("element").get<std::string>();
+  if (const auto slash = element.find_last_of('/'); slash != std::string::npos) element = element.substr(slash + 1);
+  const bool mixing = inputs.at("mixing").get<bool>();
+  return fmt::format("{}_fz{:g}{}_{}.json", element, inputs.at("fz_m_s2").get<double>(), mixing ? "_mixing" : "",
+                     inputs_hash(inputs));
+}
+
+std::optional<nlohmann::json> RunCache::find(const nlohmann::json& inputs) const {
+  const fs::path file = dir_ / file_name(inputs);
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return std::nullopt;
+  const config::Node root = config::load(file);
+  const std::string what = "a run-cache entry (delete the file to run this point again)";
+  if (root.string("schema") != kRunCacheSchema) root.fail("schema", fmt::format("\"{}\" in {}", kRunCacheSchema, what));
+  const config::Node stored = root.object("inputs");
+  if (stored.raw() != inputs)
+    root.fail("inputs", fmt::format("the inputs of this request (the name's hash matches, the contents do not: "
+                                    "edited or a hash collision), {}\n  requested: {}\n  stored:    {}",
+                                    what, inputs.dump(), stored.raw().dump()));
+  const config::Node summary = root.object("summary");
+  read_run_point(summary);
+  root.allow("provenance");
+  root.done();
+  return summary.raw();
+}
+
+std::string RunCache::store(const nlohmann::json& inputs, const nlohmann::json& summary) const {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) throw InputError(fmt::format("cannot create the run cache folder {}: {}", dir_.string(), ec.message()));
+  const nlohmann::json entry{{"schema", kRunCacheSchema},
+                             {"inputs", inputs},
+                             {"summary", summary},
+                             {"provenance",
+                              {{"tsesim_version", kVersion}, {"git_revision", kGitRevision}, {"finished_utc", utc_now_iso()}}}};
+  const std::string name = file_name(inputs);
+  write_file_atomic(dir_ / name, entry.dump(2) + "\n");
+  return name;
+}
+
+}  // namespace tsesim::calib

@@ -1,0 +1,42 @@
+#pragma once
+// The finished runs of a campaign, one small JSON file per run in the cache folder, so that a campaign resumes
+// where it stopped and can be finished over several sittings on different machines (the files are text that can
+// be committed). An entry is
+//   {"schema": "tsesim-run-cache/1", "inputs": {...}, "summary": {...}, "provenance": {...}}
+// with `inputs` everything that changes the result (sph/scene/element_report's element_run_inputs plus the run
+// control), `summary` what that run reported (element_run_summary), `provenance` the tsesim version, git revision
+// and date (recorded, not compared: a solver change that alters results needs a fresh cache folder).
+// The file is named <element>_fz<f_z>[_mixing]_<hash>.json, the hash being that of the canonical inputs (their
+// compact JSON dump with sorted keys), and is reused only when its inputs equal the request exactly.
+// Entries are written atomically; a file that is not a whole entry is an error naming it, never silently rerun.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace tsesim::calib {
+
+inline constexpr const char* kRunCacheSchema = "tsesim-run-cache/1";
+
+// 16 hex digits of the 64-bit FNV-1a hash of inputs.dump().
+std::string inputs_hash(const nlohmann::json& inputs);
+
+class RunCache {
+ public:
+  explicit RunCache(std::filesystem::path dir);
+  const std::filesystem::path& dir() const { return dir_; }
+
+  // `inputs` must hold "element" (a name or <machine>/<ID>), "fz_m_s2" and "mixing".
+  std::string file_name(const nlohmann::json& inputs) const;
+  // The summary of the cached run with exactly these inputs, if there is one. Throws InputError (naming the
+  // file and what is wrong) for a file of that name that is not a complete entry for these inputs.
+  std::optional<nlohmann::json> find(const nlohmann::json& inputs) const;
+  // Writes the entry atomically (creating the folder); returns its file name.
+  std::string store(const nlohmann::json& inputs, const nlohmann::json& summary) const;
+
+ private:
+  std::filesystem::path dir_;
+};
+
+}  // namespace tsesim::calib

@@ -1,0 +1,38 @@
+#include "calib/run_summary.hpp"
+
+#include <cmath>
+#include <memory>
+
+namespace tsesim::calib {
+namespace {
+
+double error_or_unknown(const config::Node& n, const char* key) {
+  if (!n.has(key)) n.fail(key, "missing key; expected a standard error (a number, or null when unknown)");
+  const auto& v = n.raw()[key];
+  if (v.is_null() || (v.is_number() && !std::isfinite(v.get<double>()))) return 0.0;
+  const double e = n.number(key, config::Range::any());
+  if (e < 0.0) n.fail(key, "expected a standard error >= 0");
+  return e;
+}
+
+}  // namespace
+
+RunPoint read_run_point(const config::Node& s) {
+  RunPoint p;
+  p.fz = s.number("fz_m_s2");
+  p.v_star = s.number("V_star");
+  p.v_star_stderr = error_or_unknown(s, "V_star_stderr");
+  p.dp_star = s.number("dp_star");
+  p.p_star = s.number("P_star");
+  p.p_star_stderr = error_or_unknown(s, "P_star_stderr");
+  p.revolutions = s.number("revolutions", config::Range::non_negative());
+  p.wall_time_s = s.number("wall_time_s", config::Range::non_negative());
+  p.converged = s.boolean("converged");
+  return p;
+}
+
+RunPoint read_run_point(const nlohmann::json& summary, const std::string& origin) {
+  return read_run_point(config::Node(std::make_shared<const nlohmann::json>(summary), origin));
+}
+
+}  // namespace tsesim::calib

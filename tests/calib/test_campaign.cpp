@@ -1,0 +1,240 @@
+#include <gtest/gtest.h>
+
+#include <barrier>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "calib/campaign.hpp"
+#include "common/errors.hpp"
+#include "oracle.hpp"
+#include "temp_dir.hpp"
+
+using namespace tsesim::calib;
+using namespace tsesim::calib::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+Oracle c15() { return {"C15", 0.09, 9000.0, 0.3, 3000.0, 0.0, 1e-3}; }
+Oracle k60() {
+  Oracle o{"K60"};
+  o.neutral_A0 = 5e4;
+  o.v_err = 1e-4;
+  return o;
+}
+
+std::vector<ElementTask> tasks_of(const std::vector<Oracle>& os, bool mixing = false) {
+  std::vector<ElementTask> t;
+  for (const auto& o : os) t.push_back(task_of(o, o.neutral_A0 > 0 ? 1.0 / o.neutral_A0 : o.A1 / o.A2, mixing));
+  return t;
+}
+
+std::size_t files_in(const fs::path& dir) {
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) n += e.is_regular_file();
+  return n;
+}
+
+}  // namespace
+
+TEST(CalibCampaign, RunsEveryPlanAndCachesEachRun) {
+  TempDir tmp;
+  OracleRunner r{{c15(), k60()}};
+  const auto tasks = tasks_of(r.oracles, true);
+  const auto out = run_campaign(tasks, {}, RunCache(tmp.path()), r.runner(), {});
+  ASSERT_EQ(out.size(), 2u);
+  for (const auto& e : out) {
+    EXPECT_TRUE(e.ok()) << e.message;
+    EXPECT_EQ(e.points.size(), 4u);
+    ASSERT_TRUE(e.mixing.has_value());
+    EXPECT_FALSE(e.mixing->summary.is_null());
+  }
+  EXPECT_EQ(r.runs.size(), 10u);  // 4 + 4 characteristic runs and two mixing runs
+  EXPECT_EQ(files_in(tmp.path()), 10u);
+}
+
+TEST(CalibCampaign, ASecondCampaignOverTheSameCacheRunsNothing) {
+  TempDir tmp;
+  OracleRunner first{{c15(), k60()}};
+  const auto tasks = tasks_of(first.oracles, true);
+  const auto a = run_campaign(tasks, {}, RunCache(tmp.path()), first.runner(), {});
+  OracleRunner second{{c15(), k60()}};
+  const auto b = run_campaign(tasks, {}, RunCache(tmp.path()), second.runner(), {});
+  EXPECT_TRUE(second.runs.empty());
+  for (std::size_t t = 0; t < a.size(); ++t) {
+    ASSERT_EQ(a[t].points.size(), b[t].points.size());
+    for (std::size_t i = 0; i < a[t].points.size(); ++i) {
+      EXPECT_TRUE(b[t].points[i].cached);
+      EXPECT_EQ(a[t].points[i].summary, b[t].points[i].summary);  // the same numbers, so the same plan
+      EXPECT_EQ(a[t].points[i].file, b[t].points[i].file);
+    }
+  }
+}
+
+TEST(CalibCampaign, AnInterruptedCampaignResumesWithTheRunsItLacks) {
+  // The first sitting dies after two runs (the runner throws from then on); the second runs only the rest.
+  TempDir tmp;
+  OracleRunner full{{c15()}};
+  const auto tasks = tasks_of(full.oracles);
+  int calls = 0;
+  PointRunner dying = full.runner();
+  const auto run = dying.run;
+  dying.run = [&](std::size_t t, double fz, bool m) {
+    if (++calls > 2) throw std::runtime_error("killed");
+    return run(t, fz, m);
+  };
+  const auto a = run_campaign(tasks, {}, RunCache(tmp.path()), dying, {});
+  EXPECT_FALSE(a[0].ok());
+  EXPECT_EQ(a[0].failure, Failure::internal);
+  EXPECT_EQ(files_in(tmp.path()), 2u);
+  OracleRunner resumed{{c15()}};
+  const auto b = run_campaign(tasks, {}, RunCache(tmp.path()), resumed.runner(), {});
+  EXPECT_TRUE(b[0].ok());
+  EXPECT_EQ(b[0].points.size(), 4u);
+  EXPECT_EQ(resumed.runs.size(), 2u);
+}
+
+TEST(CalibCampaign, WithoutTheMixingFlagOnlyACachedMixingRunIsUsed) {
+  TempDir tmp;
+  OracleRunner r{{c15()}};
+  const auto none = run_campaign(tasks_of(r.oracles, false), {}, RunCache(tmp.path()), r.runner(), {});
+  ASSERT_TRUE(none[0].mixing.has_value());
+  EXPECT_TRUE(none[0].mixing->summary.is_null());
+  EXPECT_EQ(r.runs.size(), 4u);
+  run_campaign(tasks_of(r.oracles, true), {}, RunCache(tmp.path()), r.runner(), {});
+  EXPECT_EQ(r.runs.size(), 5u);  // the mixing run only
+  const auto kept = run_campaign(tasks_of(r.oracles, false), {}, RunCache(tmp.path()), r.runner(), {});
+  EXPECT_EQ(r.runs.size(), 5u);
+  EXPECT_FALSE(kept[0].mixing->summary.is_null());
+}
+
+TEST(CalibCampaign, AnUnstableRunStopsItsElementOnly) {
+  TempDir tmp;
+  OracleRunner r{{c15(), k60()}};
+  PointRunner p = r.runner();
+  const auto run = p.run;
+  p.run = [&](std::size_t t, double fz, bool m) -> nlohmann::json {
+    if (t == 0 && fz > 0) throw tsesim::UnstableRunError("max |rho/rho0 - 1| = 0.12 > 0.1 at a screw tip");
+    return run(t, fz, m);
+  };
+  const auto out = run_campaign(tasks_of(r.oracles), {}, RunCache(tmp.path()), p, {});
+  EXPECT_EQ(out[0].failure, Failure::unstable);
+  EXPECT_NE(out[0].message.find("screw tip"), std::string::npos) << out[0].message;
+  EXPECT_NE(out[0].message.find("C15"), std::string::npos) << out[0].message;
+  EXPECT_EQ(out[0].points.size(), 1u);  // f_z = 0 ran; the failed probe is not a point
+  EXPECT_TRUE(out[1].ok());
+  EXPECT_EQ(out[1].points.size(), 4u);
+}
+
+TEST(CalibCampaign, ACorruptCacheEntryIsRejectedNamingTheFile) {
+  TempDir tmp;
+  OracleRunner r{{c15()}};
+  const auto tasks = tasks_of(r.oracles);
+  run_campaign(tasks, {}, RunCache(tmp.path()), r.runner(), {});
+  const RunCache cache(tmp.path());
+  const auto in = r.runner().inputs(0, 0.0, false);
+  const fs::path f = tmp.path() / cache.file_name(in);
+  ASSERT_TRUE(fs::exists(f));
+  std::string text;
+  {
+    std::ifstream is(f);
+    text.assign(std::istreambuf_iterator<char>(is), {});
+  }
+  for (const std::string& bad : {text.substr(0, text.size() / 2),                                        // cut short
+                                 std::string("{\"schema\": \"tsesim-run-cache/1\", \"inputs\": {}}")}) {  // other inputs
+    std::ofstream(f) << bad;
+    try {
+      cache.find(in);
+      FAIL() << "accepted a damaged entry";
+    } catch (const tsesim::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(f.filename().string()), std::string::npos) << e.what();
+    }
+    OracleRunner again{{c15()}};
+    const auto out = run_campaign(tasks, {}, RunCache(tmp.path()), again.runner(), {});
+    EXPECT_EQ(out[0].failure, Failure::input);
+    EXPECT_TRUE(again.runs.empty());  // never silently rerun
+  }
+  // A summary without V*: what a hand-edit could leave.
+  auto j = nlohmann::json::parse(text);
+  j["summary"].erase("V_star");
+  std::ofstream(f) << j.dump();
+  EXPECT_THROW(cache.find(in), tsesim::InputError);
+}
+
+TEST(CalibCampaign, CacheNamesCarryElementForceAndHash) {
+  const RunCache cache("unused");
+  const nlohmann::json in{{"element", "nano16/C15"}, {"fz_m_s2", 70.0}, {"mixing", false}, {"dx_mm", 0.15}};
+  const auto name = cache.file_name(in);
+  EXPECT_EQ(name.rfind("C15_fz70_", 0), 0u) << name;
+  EXPECT_EQ(name.size(), std::string("C15_fz70_").size() + 16 + 5);
+  auto other = in;
+  other["dx_mm"] = 0.1;
+  EXPECT_NE(cache.file_name(other), name);
+  EXPECT_EQ(inputs_hash(in), inputs_hash(nlohmann::json::parse(in.dump())));  // survives the text round trip
+  // FNV-1a 64 of "{}" (0x7b 0x7d), fixed so that committed caches stay valid across builds.
+  EXPECT_EQ(inputs_hash(nlohmann::json::object()), "08f44b07b5901a25");
+}
+
+TEST(CalibCampaign, RoundsAreSpreadOverRanksByIndexAndGiveTheSameResult) {
+  // Three "ranks" as threads with an in-process allgather; each takes the points i % 3 == r of every round.
+  TempDir tmp;
+  const std::vector<Oracle> os{c15(), k60(), Oracle{"C20", 0.12, 7000.0, 0.4, 3500.0, 0.0, 1e-3}};
+  const auto tasks = tasks_of(os, true);
+  OracleRunner single{os};
+  const auto reference = run_campaign(tasks, {}, RunCache(tmp.path() / "single"), single.runner(), {});
+
+  constexpr int kRanks = 3;
+  std::barrier sync(kRanks);
+  std::mutex m;
+  std::vector<std::string> board(kRanks);
+  std::vector<std::vector<ElementCampaign>> results(kRanks);
+  std::vector<OracleRunner> runners(kRanks, OracleRunner{os});
+  std::vector<std::vector<std::size_t>> owned(kRanks);  // round indices each rank ran, per call of inputs()
+  std::vector<std::thread> threads;
+  for (int rank = 0; rank < kRanks; ++rank)
+    threads.emplace_back([&, rank] {
+      RankLayout layout{rank, kRanks, [&, rank](const std::string& mine) {
+                          {
+                            std::lock_guard<std::mutex> lock(m);
+                            board[rank] = mine;
+                          }
+                          sync.arrive_and_wait();
+                          std::vector<std::string> all;
+                          {
+                            std::lock_guard<std::mutex> lock(m);
+                            all = board;
+                          }
+                          sync.arrive_and_wait();  // nobody overwrites the board before all have read it
+                          return all;
+                        }};
+      results[rank] = run_campaign(tasks, {}, RunCache(tmp.path() / "ranks"), runners[rank].runner(), layout);
+    });
+  for (auto& t : threads) t.join();
+
+  std::multiset<std::pair<std::size_t, double>> all_runs, single_runs(single.runs.begin(), single.runs.end());
+  for (int rank = 0; rank < kRanks; ++rank) {
+    EXPECT_FALSE(runners[rank].runs.empty()) << "rank " << rank << " ran nothing";
+    all_runs.insert(runners[rank].runs.begin(), runners[rank].runs.end());
+    ASSERT_EQ(results[rank].size(), reference.size());
+    for (std::size_t t = 0; t < reference.size(); ++t) {
+      ASSERT_EQ(results[rank][t].points.size(), reference[t].points.size());
+      for (std::size_t i = 0; i < reference[t].points.size(); ++i)
+        EXPECT_EQ(results[rank][t].points[i].summary, reference[t].points[i].summary);
+    }
+  }
+  EXPECT_EQ(all_runs, single_runs);  // every point ran once, on one rank
+  // Round 1 holds 6 points (f_z = 0 and the mixing run of each element): rank r took i = r and r + 3.
+  EXPECT_TRUE(runs_on(0, 0, 3) && runs_on(4, 1, 3) && runs_on(5, 2, 3) && !runs_on(5, 0, 3));
+  EXPECT_EQ(runners[0].runs[0], (std::pair<std::size_t, double>{0, 0.0}));  // C15 at f_z = 0 (i = 0)
+  EXPECT_EQ(runners[1].runs[0], (std::pair<std::size_t, double>{0, 0.0}));  // C15's mixing run (i = 1), f_z = 0
+  EXPECT_EQ(runners[2].runs[0], (std::pair<std::size_t, double>{1, 0.0}));  // K60 at f_z = 0 (i = 2)
+}
+
+TEST(CalibCampaign, ForcesAreRoundedToThreeSignificantDigits) {
+  EXPECT_DOUBLE_EQ(round_significant(123.456, 3), 123.0);
+  EXPECT_DOUBLE_EQ(round_significant(-0.0123456, 3), -0.0123);
+  EXPECT_DOUBLE_EQ(round_significant(0.0, 3), 0.0);
+  EXPECT_DOUBLE_EQ(round_significant(99960.0, 3), 1e5);
+}

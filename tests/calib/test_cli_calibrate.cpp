@@ -1,0 +1,58 @@
+// tsesim calibrate and tsesim library end to end. Real NANO16 elements at the coarse spacings a test affords are
+// stopped by the stability guard (unresolved gaps), which is what the first test checks; the campaign logic itself
+// is tested with exact characteristics in test_campaign.cpp.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "calib/library_writer.hpp"
+#include "support/run_tsesim.hpp"
+#include "temp_dir.hpp"
+
+using tsesim::calib::testing::TempDir;
+using tsesim::testing::run_tsesim;
+namespace fs = std::filesystem;
+
+TEST(CalibCli, AnElementWhoseRunFailsLeavesNoLibraryAndNoCacheEntry) {
+  // Whatever stops the run (the guard at this spacing, or a set-up the scene refuses), the campaign reports it
+  // with the element, f_z and the run's own diagnosis, and exits with the failure's code (3 unstable, 2 input).
+  TempDir tmp;
+  const auto r = run_tsesim("-q -j 1 calibrate --machine nano16 --elements C15 --quick --dx-mm 0.4 -o " +
+                            tmp.path().string());
+  EXPECT_TRUE(r.code == 3 || r.code == 2) << r.output;
+  EXPECT_NE(r.output.find("error: C15 f_z = 0 m/s2: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("library not written: C15 not calibrated"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(tmp.path() / "library.json"));
+  EXPECT_TRUE(!fs::exists(tmp.path() / "runs") || fs::is_empty(tmp.path() / "runs"));
+}
+
+TEST(CalibCli, BadRequestsAreInputErrors) {
+  TempDir tmp;
+  const auto unknown = run_tsesim("calibrate --machine nano16 --elements C99 -o " + tmp.path().string());
+  EXPECT_EQ(unknown.code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("\"C99\" is not in the catalog"), std::string::npos) << unknown.output;
+  const auto quick = run_tsesim("calibrate --machine nano16 --quick --output " + std::string(TSESIM_SOURCE_DIR) +
+                                "/configs/library/nano16.json -o " + tmp.path().string());
+  EXPECT_EQ(quick.code, 2) << quick.output;
+  EXPECT_NE(quick.output.find("--quick never writes the shipped library"), std::string::npos) << quick.output;
+  const auto dx = run_tsesim("calibrate --machine nano16 --elements C15 --element-dx-mm C15=abc -o " + tmp.path().string());
+  EXPECT_EQ(dx.code, 2) << dx.output;
+}
+
+TEST(CalibCli, LibraryCommandPrintsTheTableAndTheTrendChecks) {
+  TempDir tmp;
+  const fs::path lib = std::string(TSESIM_SOURCE_DIR) + "/tests/onedmodel/data/test_library.json";
+  const auto r = run_tsesim("library " + lib.string(), "2>&1");
+  EXPECT_EQ(r.code, 0) << r.output;
+  for (const char* s : {"C15-LH", "A1 grows with pitch", "A2 falls with pitch", "the smaller gap raises A2 and B2",
+                        "flow-neutral elements pass through the origin"})
+    EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
+  const auto j = run_tsesim("library --json " + lib.string(), "2>/dev/null");
+  EXPECT_EQ(j.code, 0);
+  EXPECT_EQ(nlohmann::json::parse(j.output).size(), 4u);
+  const fs::path bad = tmp.path() / "bad.json";
+  std::ofstream(bad) << R"({"schema": "tsesim-element-library/1", "machine": {}, "elements": []})";
+  const auto b = run_tsesim("library " + bad.string());
+  EXPECT_EQ(b.code, 2) << b.output;
+  EXPECT_NE(b.output.find("bad.json"), std::string::npos) << b.output;
+}

@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include "calib/library_trends.hpp"
+
+using namespace tsesim::calib;
+using nlohmann::json;
+
+namespace {
+
+json conveying(const std::string& name, double pitch, double A1, double A2, double B2, double err,
+               json extra_geometry = json::object()) {
+  json g{{"pitch_mm", pitch}};
+  g.update(extra_geometry);
+  return {{"name", name},
+          {"type", "conveying"},
+          {"hand", "right"},
+          {"length_mm", 15.0},
+          {"geometry", g},
+          {"characteristic",
+           {{"flow_neutral", false}, {"A1", A1}, {"A1_stderr", err * A1}, {"A2", A2}, {"A2_stderr", err * A2},
+            {"B1", 0.3}, {"B2", B2}, {"B2_stderr", err * B2}}}};
+}
+
+// A flow-neutral element whose fit points lie on V* = offset - Δp*/A0 with V* errors 1e-4.
+json neutral(double offset) {
+  json pts = json::array();
+  for (double dp : {0.0, 333.0, 667.0, 1000.0})
+    pts.push_back({{"dp_star", dp}, {"V_star", offset - dp / 5e4}, {"V_star_stderr", 1e-4}});
+  return {{"name", "K60"},
+          {"type", "kneading"},
+          {"hand", "neutral"},
+          {"length_mm", 28.8},
+          {"geometry", {{"stagger_deg", 60}}},
+          {"fit_points", pts},
+          {"characteristic", {{"flow_neutral", true}, {"A0", 5e4}, {"A0_stderr", 100.0}, {"B0", 2000.0}}}};
+}
+
+json library(json elements) {
+  return {{"machine",
+           {{"name", "NANO16"}, {"barrel_bore_mm", 16.3095}, {"screw_outer_diameter_mm", 16.0095},
+            {"screw_screw_clearance_mm", 0.15}}},
+          {"elements", elements}};
+}
+
+std::map<std::string, TrendCheck> by_claim(const json& lib) {
+  std::map<std::string, TrendCheck> m;
+  for (const auto& c : trend_checks(lib)) m[c.claim] = c;
+  return m;
+}
+
+}  // namespace
+
+TEST(CalibLibraryTrends, ThesisTrendsHoldOnALibraryThatShowsThem) {
+  const auto lib = library({conveying("C20", 20, 0.12, 7000, 3500, 0.01), conveying("C10", 10, 0.06, 14000, 3000, 0.01),
+                            conveying("C15", 15, 0.09, 9000, 3200, 0.01), neutral(0.0),
+                            conveying("C15-SG", 15, 0.092, 10500, 3800, 0.01,
+                                      {{"screw_screw_clearance_mm", 0.10}, {"screw_barrel_clearance_mm", 0.12}})});
+  const auto c = by_claim(lib);
+  EXPECT_EQ(c.at("A1 grows with pitch").verdict, "holds") << c.at("A1 grows with pitch").evidence;
+  EXPECT_EQ(c.at("A2 falls with pitch").verdict, "holds");
+  // Sorted by pitch, C15-SG left out (its own gaps).
+  EXPECT_EQ(c.at("A1 grows with pitch").evidence.find("C10"), 0u) << c.at("A1 grows with pitch").evidence;
+  EXPECT_EQ(c.at("A1 grows with pitch").evidence.find("C15-SG"), std::string::npos);
+  EXPECT_EQ(c.at("flow-neutral elements pass through the origin").verdict, "holds");
+  EXPECT_EQ(c.at("the smaller gap raises A2 and B2").verdict, "holds") << c.at("the smaller gap raises A2 and B2").evidence;
+  EXPECT_NE(library_table(lib).find("C15-SG"), std::string::npos);
+}
+
+TEST(CalibLibraryTrends, ReversedOrUnresolvedStepsAreCalledSo) {
+  const auto reversed = by_claim(library({conveying("C10", 10, 0.09, 7000, 3000, 0.01), conveying("C15", 15, 0.06, 9000, 3000, 0.01),
+                                          neutral(0.01)}));
+  EXPECT_EQ(reversed.at("A1 grows with pitch").verdict, "fails");
+  EXPECT_EQ(reversed.at("A2 falls with pitch").verdict, "fails");
+  EXPECT_EQ(reversed.at("flow-neutral elements pass through the origin").verdict, "fails");  // 0.01 = 100 sigma
+  // 0.5 % apart with 1 % errors: within two combined standard errors.
+  const auto close = by_claim(library({conveying("C10", 10, 0.0900, 9000, 3000, 0.01), conveying("C15", 15, 0.0905, 8990, 3000, 0.01)}));
+  EXPECT_EQ(close.at("A1 grows with pitch").verdict, "not significant");
+  EXPECT_EQ(close.at("A2 falls with pitch").verdict, "not significant");
+  EXPECT_EQ(close.at("flow-neutral elements pass through the origin").verdict, "not checkable");
+  EXPECT_EQ(close.at("the smaller gap raises A2 and B2").verdict, "not checkable");
+  EXPECT_EQ(by_claim(library({conveying("C15", 15, 0.09, 9000, 3000, 0.01)})).at("A1 grows with pitch").verdict,
+            "not checkable");
+}
