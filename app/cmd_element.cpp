@@ -10,8 +10,7 @@
 #include "common/parallel.hpp"
 #include "sph/diagnostics/segregation_plot.hpp"
 #include "sph/diagnostics/series_plot.hpp"
-#include "sph/diagnostics/summary.hpp"
-#include "sph/scene/element_run.hpp"
+#include "sph/scene/element_report.hpp"
 
 namespace tsesim::app {
 namespace {
@@ -29,6 +28,8 @@ class ElementCommand : public Command {
         ->check(CLI::PositiveNumber);
     sub.add_option("--h-over-dx", o_.h_over_dx, "Smoothing length h / dx")->check(CLI::Range(1.0, 2.0));
     sub.add_option("--pbg-Pa", o_.background_pressure, "Background pressure p_bg [Pa] (<0: thesis Table 3.2 value)");
+    sub.add_option("--start-density-ratio", o_.initial_density_ratio,
+                   "rho_init/rho0 of a dense initial lattice (0: plain lattice at dx; <0: thesis Table 3.2 rho_0 / rho)");
     sub.add_option("--cell-length-mm", cell_mm_,
                    "Simulated axial length [mm] (0: the shortest period; the full element with --mixing)")
         ->check(CLI::NonNegativeNumber);
@@ -36,9 +37,18 @@ class ElementCommand : public Command {
         ->check(CLI::Range(1e-3, 1.0));
     sub.add_option("--dt-s", o_.fixed_dt, "Fixed time step [s] (0: from the limits)")->check(CLI::NonNegativeNumber);
     sub.add_option("--kernel", kernel_, "SPH kernel")->check(CLI::IsMember({"cubic_spline", "wendland_c2"}));
+    sub.add_option("--wall-table", o_.wall_table_spacing_over_dx,
+                   "Spacing of the conveying screws' distance table / dx (0: exact helical distance at every query)")
+        ->check(CLI::Range(0.0, 0.5));
     sub.add_option("--max-rev", c_.max_revolutions, "Revolutions at most (characteristic run)")->check(CLI::PositiveNumber);
     sub.add_option("--min-rev", c_.min_revolutions, "Revolutions at least before stopping on convergence")
         ->check(CLI::NonNegativeNumber);
+    sub.add_option("--min-tau", c_.min_relaxation_times,
+                   "Viscous relaxation times tau = rho H^2/(pi^2 eta) at least before stopping on convergence")
+        ->check(CLI::NonNegativeNumber);
+    sub.add_option("--window-tau", c_.window_relaxation_times,
+                   "Averaging window of a conveying element's steady flow, in tau (kneading: the geometric period)")
+        ->check(CLI::PositiveNumber);
     sub.add_option("--tol", c_.tolerance.relative, "Stop when stderr/|mean| of V* and P* is below this")
         ->check(CLI::PositiveNumber);
     sub.add_option("--tol-abs-vstar", c_.tolerance.absolute, "Or when stderr(V*) is below this (for V* near 0)")
@@ -65,7 +75,9 @@ class ElementCommand : public Command {
     sph::Simulation sim(scene.setup);
     spdlog::info("{}: {} particles, dx = {:.4g} mm, cell {:.4g} mm, dt = {:.3g} s, p_bg = {:g} Pa{}", id,
                  sim.particles().size(), scene.dx * 1e3, scene.cell_length * 1e3, sim.dt(),
-                 scene.setup.fluid.background_pressure, scene.pbg_from_table ? " (Table 3.2)" : "");
+                 scene.setup.fluid.background_pressure, scene.start_from_table ? " (Table 3.2)" : "");
+    spdlog::info("start lattice: rho_init/rho0 = {:.4g} at {:.4g} mm, {:.3g} mm or more from the walls", scene.initial_density_ratio,
+                 scene.initial_spacing * 1e3, scene.initial_wall_distance * 1e3);
 
     // The folder is made once the run has finished, so a run stopped by the guard leaves nothing behind.
     const auto r = sph::run_element(sim, scene, g, o_, c_);
@@ -74,49 +86,15 @@ class ElementCommand : public Command {
 
     diag::write_series_curve(folder, "V_star", "V*", r.t, r.v_star, r.v);
     diag::write_series_curve(folder, "P_star", "P*", r.t, r.p_star, r.p);
-    nlohmann::json summary = diag::element_summary(r.v, r.dp_star, r.p);
-    summary["element"] = element_;
-    summary["fz_m_s2"] = o_.fz;
-    summary["particles"] = sim.particles().size();
-    summary["steps"] = r.steps;
-    summary["revolutions"] = r.revolutions;
-    summary["wall_time_s"] = r.wall_seconds;
-    summary["stop_reason"] = r.stop_reason;
-    summary["dx_mm"] = scene.dx * 1e3;
-    summary["dt_s"] = sim.dt();
-    summary["sound_speed_m_s"] = o_.sound_speed;
-    summary["background_pressure_Pa"] = scene.setup.fluid.background_pressure;
-    summary["cell_length_mm"] = scene.cell_length * 1e3;
-    summary["A_free_mm2"] = scene.free_area * 1e6;
-    summary["particle_steps_per_s"] = r.particle_steps_per_s;
-    summary["pair_interactions_per_s"] = r.pairs_per_s;
-    if (c_.mixing) {
-      nlohmann::json mix;
-      mix["tracer_time_s"] = r.mixing.tracer_time;
+    const auto summary = sph::element_run_summary(element_, scene, sim, o_, c_, r);
+    if (c_.mixing)
       for (int k = 0; k < 3; ++k) {
         const std::string kind = sph::kTracerKinds[k];
         diag::write_segregation_curve(folder, "segregation_" + kind, kind, r.mixing.N, r.mixing.S[k], r.mixing.fits[k],
                                       r.mixing.last[k].S_random);
-        mix[kind] = {{"segregation", diag::segregation_json(r.mixing.last[k], r.mixing.rule, c_.box_m)},
-                     {"decay_fit", diag::decay_fit_json(r.mixing.fits[k])}};
       }
-      summary["mixing"] = mix;
-    }
     folder.write_json("summary.json", summary);
-    folder.finish({{"element", element_},
-                   {"fz_m_s2", o_.fz},
-                   {"speed_rpm", speed_rpm_},
-                   {"density_kg_m3", o_.density},
-                   {"viscosity_Pa_s", o_.viscosity},
-                   {"sound_speed_m_s", o_.sound_speed},
-                   {"dx_mm", scene.dx * 1e3},
-                   {"h_over_dx", o_.h_over_dx},
-                   {"background_pressure_Pa", scene.setup.fluid.background_pressure},
-                   {"cell_length_mm", scene.cell_length * 1e3},
-                   {"dt_factor", o_.dt_factor},
-                   {"kernel", kernel_},
-                   {"mixing", c_.mixing}},
-                  summary);
+    folder.finish(sph::element_run_inputs(element_, scene, o_, c_), summary);
     if (is_output_rank())
       fmt::print("{}  f_z = {:g} m/s2: V* = {:.5f} ± {:.5f}, dp* = {:.4g}, P* = {:.4g} ± {:.3g}  ({}, {:.2f} rev, {:.0f} s)\n",
                  id, o_.fz, summary["V_star"].get<double>(), r.v.average.stderr_mean, r.dp_star,

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "sph/geometry/helical_screw.hpp"
+#include "sph/geometry/helical_table.hpp"
 #include "sph/geometry/kneading_screw.hpp"
 
 namespace tsesim::geometry {
@@ -75,7 +76,8 @@ ElementGeometry ElementGeometry::load(const std::string& element_name) {
   const auto element_path = config::resolve(element_name, "elements");
   const auto en = config::load(element_path);
   ElementSpec e = read_element(en);
-  const auto mn = config::load(config::resolve(e.machine, "machines"));
+  // A machine named by a path is found next to the element file too (test and user catalogs outside configs/).
+  const auto mn = config::load(config::resolve(e.machine, "machines", element_path.parent_path()));
   MachineSpec m = read_machine(mn);
   // The machine alone must admit a conveying profile; then the element's own parameters are checked.
   try {
@@ -105,7 +107,7 @@ DerivedQuantities ElementGeometry::derived() const {
   return q;
 }
 
-ElementWalls ElementGeometry::walls(double speed_rev_s, double accurate_within) const {
+ElementWalls ElementGeometry::walls(double speed_rev_s, double accurate_within, double table_spacing) const {
   const double omega_z = -2.0 * pi * speed_rev_s;
   const int z = machine_.flights;
   const ScrewMotion m1{Vec2::Zero(), 0.0, omega_z};
@@ -114,6 +116,12 @@ ElementWalls ElementGeometry::walls(double speed_rev_s, double accurate_within) 
   w.barrel = std::make_shared<const BarrelWall>(bore_);
   if (element_.type == ElementType::conveying) {
     const double twist = element_.hand * 2.0 * pi / element_.pitch;
+    if (table_spacing > 0.0) {
+      const auto table = std::make_shared<const HelicalDistanceTable>(profile_, twist, accurate_within, table_spacing);
+      w.screw1 = std::make_shared<const TabulatedHelicalScrewWall>("screw1", profile_, m1, accurate_within, twist, table);
+      w.screw2 = std::make_shared<const TabulatedHelicalScrewWall>("screw2", profile_, m2, accurate_within, twist, table);
+      return w;
+    }
     w.screw1 = std::make_shared<const HelicalScrewWall>("screw1", profile_, m1, accurate_within, twist);
     w.screw2 = std::make_shared<const HelicalScrewWall>("screw2", profile_, m2, accurate_within, twist);
   } else {

@@ -50,8 +50,9 @@ class ElementGeometry {
   double screw_barrel_clearance() const { return 0.5 * machine_.barrel_bore - profile_->tip_radius(); }
 
   DerivedQuantities derived() const;
-  // Screws at speed n [rev/s]; screw distances exact within `accurate_within` [m].
-  ElementWalls walls(double speed_rev_s, double accurate_within) const;
+  // Screws at speed n [rev/s]; screw distances exact within `accurate_within` [m]. A conveying element's screws
+  // read their distances from a HelicalDistanceTable of that spacing [m] when `table_spacing` > 0.
+  ElementWalls walls(double speed_rev_s, double accurate_within, double table_spacing = 0.0) const;
   // The box [−D/2, a + D/2] × [−D/2, D/2] × [0, length] that holds the fluid.
   Box fluid_box() const;
 

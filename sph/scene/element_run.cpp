@@ -1,7 +1,9 @@
 #include "sph/scene/element_run.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -74,15 +76,24 @@ class SegregationSampler {
 
 }  // namespace
 
+RunClock run_clock(const geometry::ElementGeometry& g, const ElementRunOptions& o, const ElementRunControl& c) {
+  const double H = g.derived().channel_depth;
+  const double tau = o.density * H * H / (std::numbers::pi * std::numbers::pi * o.viscosity);
+  const bool steady = g.element().type == geometry::ElementType::conveying;
+  const double window = steady ? c.window_relaxation_times * tau : diag::geometric_period(g.machine().flights, o.speed_rps);
+  return {tau, window, window / c.samples_per_window, steady};
+}
+
 ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const geometry::ElementGeometry& g,
                              const ElementRunOptions& o, const ElementRunControl& c) {
   ElementRunResult r;
   const auto& m = g.machine();
   const diag::Scales scales{o.viscosity, o.speed_rps, m.barrel_bore, scene.cell_length};
   r.dp_star = diag::pressure_star(diag::pressure_rise(scene.cell_length, o.density, o.fz), scales);
-  const double period = diag::geometric_period(m.flights, o.speed_rps);
+  r.clock = run_clock(g, o, c);
+  const double window = r.clock.window, sample_dt = r.clock.sample;
   const double rev_time = 1.0 / o.speed_rps;
-  const double sample_dt = period / c.samples_per_period;
+  const double t_min = std::max(c.min_revolutions * rev_time, c.min_relaxation_times * r.clock.relaxation);
 
   const double t_limit_flow = c.max_revolutions * rev_time;
   double t_end = t_limit_flow;
@@ -92,8 +103,9 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   SegregationSampler sampler(scene, c);
   r.mixing.rule = sampler.rule();
   const double seg_dt = rev_time / c.segregation_samples_per_revolution;
+  std::vector<double> density_deviation;
   bool tracers_set = false, flow_converged = false;
-  double next_sample = sample_dt, next_check = period, next_seg = 0.0;
+  double next_sample = sample_dt, next_check = window, next_seg = 0.0;
 
   const auto t0 = std::chrono::steady_clock::now();
   const double pairs0 = sim.pair_interactions(), psteps0 = sim.particle_steps();
@@ -105,14 +117,17 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
       r.t.push_back(t);
       r.v_star.push_back(diag::throughput_star(scene.free_area * sim.mean_velocity().z(), scales));
       r.p_star.push_back(diag::power_star(screw_power(sim), scales));
+      density_deviation.push_back(sim.max_density_deviation());
+      spdlog::debug("t = {:.5g} s: V* = {:.5g}, P* = {:.5g}, max |rho/rho0 - 1| = {:.4f}", t, r.v_star.back(),
+                    r.p_star.back(), density_deviation.back());
     }
     if (!flow_converged && t >= next_check) {
-      next_check += period;
-      r.v = diag::analyse_series(r.t, r.v_star, period, c.tolerance);
+      next_check += window;
+      r.v = diag::analyse_series(r.t, r.v_star, window, c.tolerance);
       diag::Tolerance pt = c.tolerance;
       pt.absolute = 0.0;
-      r.p = diag::analyse_series(r.t, r.p_star, period, pt);
-      if (t >= c.min_revolutions * rev_time && r.v.converged && r.p.converged && r.v.startup.settled &&
+      r.p = diag::analyse_series(r.t, r.p_star, window, pt);
+      if (t >= t_min && r.v.converged && r.p.converged && r.v.startup.settled &&
           r.p.startup.settled) {
         flow_converged = true;
         if (!c.mixing) {
@@ -141,10 +156,10 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   if (r.stop_reason.empty()) r.stop_reason = c.mixing ? "mixing revolutions done" : "revolution limit reached";
   progress.finish();
 
-  r.v = diag::analyse_series(r.t, r.v_star, period, c.tolerance);
+  r.v = diag::analyse_series(r.t, r.v_star, window, c.tolerance);
   diag::Tolerance pt = c.tolerance;
   pt.absolute = 0.0;
-  r.p = diag::analyse_series(r.t, r.p_star, period, pt);
+  r.p = diag::analyse_series(r.t, r.p_star, window, pt);
   if (c.mixing) {
     for (int k = 0; k < 3 && r.mixing.N.size() >= 3; ++k) {
       diag::DecayFitOptions fo;
@@ -152,6 +167,8 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
       r.mixing.fits[k] = diag::fit_segregation_decay(r.mixing.N, r.mixing.S[k], fo);
     }
   }
+  for (std::size_t i = r.v.startup.index; i < density_deviation.size(); ++i)
+    r.max_density_deviation = std::max(r.max_density_deviation, density_deviation[i]);
   r.steps = sim.steps();
   r.revolutions = sim.time() * o.speed_rps;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,7 +1,13 @@
 #pragma once
-// Runs an element scene: samples V* and P* a few times per geometric period, detects the start-up, stops once the
-// period averages have converged (or at a revolution limit), and, only when mixing is asked for, sets the tracers
-// once the flow is steady and samples the segregation of each tracer kind against revolutions.
+// Runs an element scene: samples V* and P*, detects the start-up, stops once the window averages have converged (or
+// at a revolution limit), and, only when mixing is asked for, sets the tracers once the flow is steady and samples
+// the segregation of each tracer kind against revolutions.
+//
+// The clock of a run. The slowest viscous mode across the channel depth H decays with τ = ρH²/(π²η) (a slab between
+// no-slip walls), so the start-up lasts a few τ. A conveying element in its periodic cell is a steady flow: turning
+// a helical screw is a shift along the axis, which the periodic cell does not see, so its averages need windows
+// long against τ, not geometric periods. A kneading block's flow repeats after the geometric period 1/(z n) and is
+// averaged over whole periods.
 #include <array>
 #include <string>
 #include <vector>
@@ -16,8 +22,10 @@ namespace tsesim::sph {
 
 struct ElementRunControl {
   double max_revolutions = 2.0;
-  double min_revolutions = 0.25;
-  int samples_per_period = 20;
+  double min_revolutions = 0.0;
+  double min_relaxation_times = 10.0;     // simulated at least, in τ
+  double window_relaxation_times = 2.0;   // averaging window of a steady (conveying) flow, in τ
+  int samples_per_window = 10;
   diag::Tolerance tolerance{0.02, 2e-4, 3};  // relative on V* and P*; absolute on V* (a neutral element's V* ~ 0)
   // Mixing (tracers and segregation); off for a characteristic-only run.
   bool mixing = false;
@@ -39,6 +47,14 @@ struct MixingResult {
   double tracer_time = 0.0;                    // [s]
 };
 
+struct RunClock {
+  double relaxation;  // τ [s]
+  double window;      // averaging window [s]
+  double sample;      // sampling interval [s]
+  bool steady;        // the flow is steady (conveying) rather than periodic (kneading)
+};
+RunClock run_clock(const geometry::ElementGeometry& g, const ElementRunOptions& o, const ElementRunControl& c);
+
 struct ElementRunResult {
   std::vector<double> t, v_star, p_star;
   diag::SeriesAnalysis v, p;
@@ -47,6 +63,8 @@ struct ElementRunResult {
   double revolutions = 0.0, wall_seconds = 0.0;
   double particle_steps_per_s = 0.0, pairs_per_s = 0.0;
   std::string stop_reason;
+  RunClock clock{};
+  double max_density_deviation = 0.0;  // max |ρ/ρ0 − 1| over the samples after the start-up of V*
   MixingResult mixing;
 };
 

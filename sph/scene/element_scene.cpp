@@ -5,17 +5,18 @@
 #include <fmt/format.h>
 
 #include "common/errors.hpp"
+#include "sph/scene/dense_start.hpp"
 #include "sph/scene/lattice.hpp"
 
 namespace tsesim::sph {
 
-BackgroundPressure thesis_background_pressure(const std::string& id) {
-  if (id == "C10") return {2000.0, true};
-  if (id == "C15" || id == "C15-SG") return {1400.0, true};
-  if (id == "C20") return {1800.0, true};
-  if (id == "K30") return {500.0, true};
-  if (id == "K60") return {600.0, true};
-  return {1400.0, false};
+ThesisStart thesis_start(const std::string& id) {
+  if (id == "C10") return {2000.0, 1.25, true};
+  if (id == "C15" || id == "C15-SG") return {1400.0, 1.2, true};
+  if (id == "C20") return {1800.0, 1.2, true};
+  if (id == "K30") return {500.0, 1.15, true};
+  if (id == "K60") return {600.0, 1.15, true};
+  return {1400.0, 1.2, false};
 }
 
 ElementScene make_element_scene(const geometry::ElementGeometry& g, const ElementRunOptions& o) {
@@ -38,7 +39,7 @@ ElementScene make_element_scene(const geometry::ElementGeometry& g, const Elemen
   sc.free_area = d.free_area;
   // The wall terms need exact distances within the kernel support only (1 % margin); farther out a lower bound with
   // the right sign is enough, and it skips the helical minimisation that dominates the run time.
-  sc.walls = g.walls(o.speed_rps, 1.01 * 2.0 * o.h_over_dx * sc.dx);
+  sc.walls = g.walls(o.speed_rps, 1.01 * 2.0 * o.h_over_dx * sc.dx, o.wall_table_spacing_over_dx * sc.dx);
 
   Setup& s = sc.setup;
   const auto fb = g.fluid_box();
@@ -49,17 +50,31 @@ ElementScene make_element_scene(const geometry::ElementGeometry& g, const Elemen
   s.fluid.density = o.density;
   s.fluid.viscosity = o.viscosity;
   s.fluid.sound_speed = o.sound_speed;
-  const auto pbg = thesis_background_pressure(g.element().name);
-  s.fluid.background_pressure = o.background_pressure >= 0 ? o.background_pressure : pbg.value;
-  sc.pbg_from_table = o.background_pressure < 0 && pbg.from_table;
+  const auto thesis = thesis_start(g.element().name);
+  s.fluid.background_pressure = o.background_pressure >= 0 ? o.background_pressure : thesis.background_pressure;
+  const double ratio = o.initial_density_ratio < 0 ? thesis.density_ratio : o.initial_density_ratio;
+  sc.start_from_table = thesis.from_table && (o.background_pressure < 0 || o.initial_density_ratio < 0);
   s.numerics.kernel = o.kernel;
   s.numerics.dx = sc.dx;
   s.numerics.h_over_dx = o.h_over_dx;
   s.numerics.dt_factor = o.dt_factor;
   s.numerics.fixed_dt = o.fixed_dt;
   s.body_force = {0.0, 0.0, -o.fz};
-  // Lattice points closer than dx/2 to a wall would sit where a plane wall's lattice has none.
-  s.particles = fill_lattice(s.box, sc.dx, fluid_side_of(s.walls, 0.5 * sc.dx));
+  if (ratio > 0.0) {
+    auto start = fill_dense_start(s.box, s.walls, d.free_area * L, sc.dx, o.density, ratio);
+    s.particles = std::move(start.particles);
+    sc.initial_density_ratio = start.initial_density / o.density;
+    sc.initial_spacing = start.spacing;
+    sc.initial_wall_distance = start.wall_distance;
+    // The start is that far from ρ0 by construction; the guard's margin counts from there.
+    s.guard.max_density_deviation += sc.initial_density_ratio - 1.0;
+  } else {
+    // Lattice points closer than dx/2 to a wall would sit where a plane wall's lattice has none.
+    s.particles = fill_lattice(s.box, sc.dx, fluid_side_of(s.walls, 0.5 * sc.dx));
+    sc.initial_density_ratio = 1.0;
+    sc.initial_spacing = sc.dx;
+    sc.initial_wall_distance = 0.5 * sc.dx;
+  }
   if (s.particles.size() == 0) throw InputError("the element's fluid domain holds no particle at this spacing");
   return sc;
 }

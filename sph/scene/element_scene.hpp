@@ -16,21 +16,30 @@ struct ElementRunOptions {
   double sound_speed = 20.0;         // c [m/s]
   double dx = 1.5e-4;                // nominal particle spacing [m]; adjusted so the periodic cell holds whole spacings
   double h_over_dx = 1.2;
-  double background_pressure = -1;   // p_bg [Pa]; < 0: Table 3.2's value for the element (thesis_background_pressure)
+  double background_pressure = -1;   // p_bg [Pa]; < 0: Table 3.2's value for the element (thesis_start)
+  // ρ_init/ρ0 of the dense start (dense_start.hpp); < 0: Table 3.2's ρ_0 / ρ; 0: a plain lattice at Δx kept Δx/2
+  // from the walls. Plain is the default: in our coarse tests (tests/sph/data, Δx = 0.4 mm) the thesis' dense start
+  // expands too violently for the guard, and at Δx = 0.15 mm the plain lattice runs.
+  double initial_density_ratio = 0.0;
   double fz = 0.0;                   // opposing specific body force [m/s2]
   double cell_length = 0.0;          // simulated axial length [m]; 0: the element's shortest period
   double dt_factor = 1.0;
   double fixed_dt = 0.0;             // [s]; 0: from the limits of Eqs. 3.23-3.25
   KernelKind kernel = KernelKind::cubic_spline;
+  // Conveying screws read their distances from a table of this spacing / dx (geometry/helical_table.hpp);
+  // 0: the exact helical minimisation at every query.
+  double wall_table_spacing_over_dx = 0.05;
 };
 
-// Table 3.2's p_bg for the thesis' elements by ID (C10, C15, C20, K30, K60; C15-SG as C15), else 1400 Pa
-// (the C15 value) with `from_table` false so the caller can say so.
-struct BackgroundPressure {
-  double value;
+// Table 3.2's p_bg and start density ρ_0 for the thesis' elements by ID (C10, C15, C20, K30, K60; C15-SG as C15),
+// else C15's (1400 Pa, 1200 kg/m3) with `from_table` false so the caller can say so. Table 3.2's ρ_0 is the density
+// of the initial lattice (§3.2: a denser start that relaxes to ρ = 1000 kg/m3), so it enters as the ratio ρ_0 / ρ.
+struct ThesisStart {
+  double background_pressure;  // [Pa]
+  double density_ratio;
   bool from_table;
 };
-BackgroundPressure thesis_background_pressure(const std::string& element_id);
+ThesisStart thesis_start(const std::string& element_id);
 
 struct ElementScene {
   geometry::ElementWalls walls;
@@ -38,7 +47,10 @@ struct ElementScene {
   double cell_length;   // [m], a whole number of spacings
   double dx;            // the spacing actually used [m]
   double free_area;     // A_free [m2]
-  bool pbg_from_table;
+  bool start_from_table;       // p_bg and ρ_init/ρ0 come from Table 3.2
+  double initial_density_ratio;
+  double initial_spacing;      // Δx_init [m]
+  double initial_wall_distance;  // [m]
 };
 
 // Throws InputError when the options cannot make a scene (a cell shorter than three kernel supports, a cell that

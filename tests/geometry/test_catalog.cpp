@@ -54,7 +54,7 @@ TEST(Catalog, EveryShippedElementLoadsAndIsAWholeNumberOfPeriods) {
     EXPECT_NEAR(periods, std::round(periods), 1e-9) << entry.path();
     ++count;
   }
-  EXPECT_EQ(count, 6 + 8);
+  EXPECT_EQ(count, 7 + 9);  // NANO16: 6 and C15-LH; MICRO27: 8 and C30-LH
   EXPECT_NEAR(ElementGeometry::load("micro27/K45").derived().period, 4 * 8.1e-3, 1e-12);
   EXPECT_NEAR(ElementGeometry::load("micro27/C40").derived().period, 20e-3, 1e-12);
 }

@@ -1,0 +1,61 @@
+#include "sph/scene/element_report.hpp"
+
+#include "sph/diagnostics/summary.hpp"
+#include "sph/solver/kernel.hpp"
+
+namespace tsesim::sph {
+
+nlohmann::json element_run_inputs(const std::string& element, const ElementScene& scene, const ElementRunOptions& o,
+                                  const ElementRunControl& c) {
+  return {{"element", element},
+          {"fz_m_s2", o.fz},
+          {"speed_rpm", o.speed_rps * 60.0},
+          {"density_kg_m3", o.density},
+          {"viscosity_Pa_s", o.viscosity},
+          {"sound_speed_m_s", o.sound_speed},
+          {"dx_mm", scene.dx * 1e3},
+          {"h_over_dx", o.h_over_dx},
+          {"background_pressure_Pa", scene.setup.fluid.background_pressure},
+          {"initial_density_ratio", scene.initial_density_ratio},
+          {"cell_length_mm", scene.cell_length * 1e3},
+          {"dt_factor", o.dt_factor},
+          {"dt_s", o.fixed_dt},
+          {"kernel", kernel_name(o.kernel)},
+          {"wall_table_spacing_over_dx", o.wall_table_spacing_over_dx},
+          {"mixing", c.mixing}};
+}
+
+nlohmann::json element_run_summary(const std::string& element, const ElementScene& scene, const Simulation& sim,
+                                   const ElementRunOptions& o, const ElementRunControl& c, const ElementRunResult& r) {
+  nlohmann::json summary = diag::element_summary(r.v, r.dp_star, r.p);
+  summary["element"] = element;
+  summary["fz_m_s2"] = o.fz;
+  summary["particles"] = sim.particles().size();
+  summary["steps"] = r.steps;
+  summary["revolutions"] = r.revolutions;
+  summary["wall_time_s"] = r.wall_seconds;
+  summary["stop_reason"] = r.stop_reason;
+  summary["relaxation_time_s"] = r.clock.relaxation;
+  summary["averaging_window_s"] = r.clock.window;
+  summary["max_density_deviation"] = r.max_density_deviation;
+  summary["flow"] = r.clock.steady ? "steady" : "periodic";
+  summary["dx_mm"] = scene.dx * 1e3;
+  summary["dt_s"] = sim.dt();
+  summary["sound_speed_m_s"] = o.sound_speed;
+  summary["background_pressure_Pa"] = scene.setup.fluid.background_pressure;
+  summary["cell_length_mm"] = scene.cell_length * 1e3;
+  summary["A_free_mm2"] = scene.free_area * 1e6;
+  summary["particle_steps_per_s"] = r.particle_steps_per_s;
+  summary["pair_interactions_per_s"] = r.pairs_per_s;
+  if (c.mixing) {
+    nlohmann::json mix;
+    mix["tracer_time_s"] = r.mixing.tracer_time;
+    for (int k = 0; k < 3; ++k)
+      mix[kTracerKinds[k]] = {{"segregation", diag::segregation_json(r.mixing.last[k], r.mixing.rule, c.box_m)},
+                              {"decay_fit", diag::decay_fit_json(r.mixing.fits[k])}};
+    summary["mixing"] = mix;
+  }
+  return summary;
+}
+
+}  // namespace tsesim::sph
