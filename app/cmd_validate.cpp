@@ -25,6 +25,10 @@ class ValidateCommand : public Command {
     sub.add_option("--wall-beta-max", opt_.wall_beta_max,
                    "Cap of the no-slip ghost velocity ratio of the wall model [-]")
         ->check(CLI::PositiveNumber);
+    sub.add_option("--sound-speed-m-s", opt_.sound_speed, "Artificial speed of sound c [m/s]")
+        ->check(CLI::PositiveNumber);
+    sub.add_option("--dt-factor", opt_.dt_factor, "Time step as a fraction of the smallest limit of Eqs. 3.23-3.25 [-]")
+        ->check(CLI::Range(1e-3, 1.0));
     sub.add_option("--kernel", kernel_, "SPH kernel [-]")->check(CLI::IsMember({"cubic_spline", "wendland_c2"}));
   }
 

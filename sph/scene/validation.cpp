@@ -21,9 +21,9 @@ using geometry::PlaneWall;
 constexpr double kPi = 3.14159265358979323846;
 
 // Shared physical set-up: a melt-like fluid (rho0 = 1000 kg/m3, eta = 0.1 Pa s) at dx = 0.1 mm. The wall
-// speed or body force is chosen for a reference velocity u_ref = 1 cm/s, so Re = u_ref W/nu <= 0.3 and
-// c = 1 m/s keeps Mach at 0.01, density variations well below 1e-3 and the CFL step (Eq. 3.23) above the
-// viscous one (Eq. 3.24).
+// speed or body force is chosen for a reference velocity u_ref = 1 cm/s, so Re = u_ref W/nu <= 0.3 and the
+// default c = 1 m/s keeps Mach at 0.01, density variations well below 1e-3 and the CFL step (Eq. 3.23) above
+// the viscous one (Eq. 3.24).
 constexpr double kDx = 1.0e-4, kRho = 1000.0, kEta = 0.1, kNu = kEta / kRho, kURef = 0.01;
 constexpr int kThinLayers = 8;  // z extent in dx: the smallest periodic axis with 3 kernel supports (h = 1.2 dx)
 
@@ -31,11 +31,12 @@ Setup base_setup(const ValidationOptions& opt) {
   Setup s;
   s.fluid.density = kRho;
   s.fluid.viscosity = kEta;
-  s.fluid.sound_speed = 1.0;
+  s.fluid.sound_speed = opt.sound_speed;
   s.fluid.background_pressure = 0.0;
   s.numerics.dx = kDx;
   s.numerics.kernel = opt.kernel;
   s.numerics.wall_beta_max = opt.wall_beta_max;
+  s.numerics.dt_factor = opt.dt_factor;
   return s;
 }
 

@@ -1,0 +1,40 @@
+// The benchmark knobs of the validation cases (speed of sound, time-step factor) reach the solver, and
+// `tsesim validate` refuses a time step beyond the limits.
+#include <gtest/gtest.h>
+
+#include "sph/scene/validation.hpp"
+#include "support/run_tsesim.hpp"
+
+namespace tsesim::sph {
+namespace {
+
+ValidationResult poiseuille_mean(double sound_speed, double dt_factor) {
+  ValidationOptions opt;
+  opt.resolution = 8;
+  opt.viscous_times = 0.5;
+  opt.sound_speed = sound_speed;
+  opt.dt_factor = dt_factor;
+  return run_validation("poiseuille", opt).at(0);
+}
+
+// At the default c = 1 m/s the viscous limit 0.125 h^2/nu = 1.8e-5 s sets the step, so halving the factor
+// doubles the steps; at c = 4 m/s the CFL limit 0.25 h/c = 7.5e-6 s takes over: 2.4 times the steps.
+TEST(ValidationOptions, TimeStepFactorAndSoundSpeedSetTheStep) {
+  const auto base = poiseuille_mean(1.0, 1.0);
+  const auto half = poiseuille_mean(1.0, 0.5);
+  const auto stiff = poiseuille_mean(4.0, 1.0);
+  EXPECT_NEAR(static_cast<double>(half.steps) / base.steps, 2.0, 0.01);
+  EXPECT_NEAR(static_cast<double>(stiff.steps) / base.steps, 2.4, 0.01);
+  // Neither knob may move the answer much at this Mach number (0.01 or less): the validated 8-across error is
+  // 2.5 %, so 5 % bounds all three.
+  for (const auto* r : {&base, &half, &stiff}) EXPECT_LT(r->rel_error, 0.05) << r->steps << " steps";
+}
+
+TEST(ValidationOptions, CommandRejectsATimeStepBeyondTheLimits) {
+  const auto r = testing::run_tsesim("validate poiseuille --resolution 8 --dt-factor 1.5");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--dt-factor"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace tsesim::sph
