@@ -1,5 +1,9 @@
 // tsesim element: one fully filled screw element in SPH (thesis §3.3): V*, Δp*, P* and, on request, tracer mixing.
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -8,12 +12,71 @@
 #include "common/errors.hpp"
 #include "common/output.hpp"
 #include "common/parallel.hpp"
+#include "sph/diagnostics/section_plot.hpp"
 #include "sph/diagnostics/segregation_plot.hpp"
 #include "sph/diagnostics/series_plot.hpp"
+#include "sph/diagnostics/tracer_snapshots.hpp"
 #include "sph/scene/element_report.hpp"
+#include "sph/scene/particle_output.hpp"
 
 namespace tsesim::app {
 namespace {
+
+namespace fs = std::filesystem;
+
+// ParaView frames of the particles every `interval` seconds of simulated time. They are too big to keep in
+// memory, so they go during the run into a hidden folder beside the output folder, which becomes <out>/particles
+// once the run folder exists; a run stopped by the guard (an exception) leaves nothing behind.
+class ParticleFrames {
+ public:
+  ParticleFrames(const fs::path& out, double interval) : interval_(interval) {
+    fs::path dir = fs::absolute(out).lexically_normal();
+    if (dir.filename().empty()) dir = dir.parent_path();
+    staging_ = dir.parent_path() / fmt::format(".{}.particles.tmp{}", dir.filename().string(), ::getpid());
+    if (!is_output_rank()) return;
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+    fs::create_directories(staging_, ec);
+    if (ec) throw InputError(fmt::format("--vtp-every-rev: cannot create {}: {}", staging_.string(), ec.message()));
+  }
+  ParticleFrames(const ParticleFrames&) = delete;
+  ParticleFrames& operator=(const ParticleFrames&) = delete;
+  ~ParticleFrames() {
+    std::error_code ec;
+    if (!moved_ && is_output_rank()) fs::remove_all(staging_, ec);
+  }
+
+  void observe(const sph::Simulation& sim) {
+    if (sim.time() < next_) return;
+    next_ += interval_;
+    files_.push_back(fmt::format("particles_{:06d}.vtp", files_.size()));
+    times_.push_back(sim.time());
+    if (is_output_rank()) write_file_atomic(staging_ / files_.back(), sph::vtp_text(sim.particles()));
+  }
+
+  // Adds particles.pvd and moves the frames to <folder>/particles, replacing those of an earlier run there.
+  void move_into(RunFolder& folder) {
+    const std::string pvd = "particles.pvd";
+    if (is_output_rank()) {
+      write_file_atomic(staging_ / pvd, sph::pvd_text(files_, times_));
+      std::error_code ec;
+      fs::remove_all(folder.path("particles"), ec);
+      fs::rename(staging_, folder.path("particles"), ec);
+      if (ec) throw std::runtime_error(fmt::format("cannot move {} to {}: {}", staging_.string(),
+                                                   folder.path("particles").string(), ec.message()));
+    }
+    moved_ = true;
+    for (const auto& f : files_) folder.record("particles/" + f);
+    folder.record("particles/" + pvd);
+  }
+
+ private:
+  fs::path staging_;
+  double interval_, next_ = 0.0;
+  std::vector<std::string> files_;
+  std::vector<double> times_;
+  bool moved_ = false;
+};
 
 class ElementCommand : public Command {
  public:
@@ -59,6 +122,10 @@ class ElementCommand : public Command {
     sub.add_option("--mixing-rev", c_.mixing_revolutions, "Revolutions simulated after the tracers are set")
         ->check(CLI::PositiveNumber);
     sub.add_option("--box-mm", box_mm_, "Edge of the cubic segregation sample boxes [mm]")->check(CLI::PositiveNumber);
+    sub.add_option("--vtp-every-rev", vtp_every_rev_,
+                   "ParaView particle files (.vtp and a .pvd in <output>/particles) every this many revolutions "
+                   "(0: none)")
+        ->check(CLI::NonNegativeNumber);
     sub.add_option("-o,--output", out_, "Output folder (default out/element-<ID>-fz<f_z>)");
   }
 
@@ -80,19 +147,30 @@ class ElementCommand : public Command {
                  scene.initial_spacing * 1e3, scene.initial_wall_distance * 1e3);
 
     // The folder is made once the run has finished, so a run stopped by the guard leaves nothing behind.
-    const auto r = sph::run_element(sim, scene, g, o_, c_);
-    RunFolder folder(out_.empty() ? default_output_dir("element", fmt::format("{}-fz{:g}", id, o_.fz)) : std::filesystem::path(out_),
-                     "element", ctx.command_line);
+    const fs::path out = out_.empty() ? default_output_dir("element", fmt::format("{}-fz{:g}", id, o_.fz)) : fs::path(out_);
+    std::optional<ParticleFrames> frames;
+    sph::StepObserver observer;
+    if (vtp_every_rev_ > 0) {
+      frames.emplace(out, vtp_every_rev_ / o_.speed_rps);
+      observer = [&](const sph::Simulation& s) { frames->observe(s); };
+    }
+    const auto r = sph::run_element(sim, scene, g, o_, c_, observer);
+    RunFolder folder(out, "element", ctx.command_line);
+    if (frames) frames->move_into(folder);
 
     diag::write_series_curve(folder, "V_star", "V*", r.t, r.v_star, r.v);
     diag::write_series_curve(folder, "P_star", "P*", r.t, r.p_star, r.p);
     const auto summary = sph::element_run_summary(element_, scene, sim, o_, c_, r);
-    if (c_.mixing)
+    if (c_.mixing) {
       for (int k = 0; k < 3; ++k) {
         const std::string kind = sph::kTracerKinds[k];
         diag::write_segregation_curve(folder, "segregation_" + kind, kind, r.mixing.N, r.mixing.S[k], r.mixing.fits[k],
                                       r.mixing.last[k].S_random);
       }
+      diag::write_tracer_snapshots(folder, r.mixing.snapshots, scene.walls);
+    }
+    diag::write_axial_velocity_section(folder, "section_vz", sim.particles(), scene.walls, g.fluid_box(), sim.time(),
+                                       0.5 * scene.cell_length, scene.dx, scene.cell_length);
     folder.write_json("summary.json", summary);
     folder.finish(sph::element_run_inputs(element_, scene, o_, c_), summary);
     if (is_output_rank())
@@ -107,7 +185,7 @@ class ElementCommand : public Command {
   std::string element_, kernel_ = "cubic_spline", out_;
   sph::ElementRunOptions o_;
   sph::ElementRunControl c_;
-  double speed_rpm_ = 150.0, dx_mm_ = 0.15, cell_mm_ = 0.0, box_mm_ = 0.5;
+  double speed_rpm_ = 150.0, dx_mm_ = 0.15, cell_mm_ = 0.0, box_mm_ = 0.5, vtp_every_rev_ = 0.0;
 };
 
 }  // namespace

@@ -85,7 +85,7 @@ RunClock run_clock(const geometry::ElementGeometry& g, const ElementRunOptions& 
 }
 
 ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const geometry::ElementGeometry& g,
-                             const ElementRunOptions& o, const ElementRunControl& c) {
+                             const ElementRunOptions& o, const ElementRunControl& c, const StepObserver& observer) {
   ElementRunResult r;
   const auto& m = g.machine();
   const diag::Scales scales{o.viscosity, o.speed_rps, m.barrel_bore, scene.cell_length};
@@ -103,14 +103,28 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   SegregationSampler sampler(scene, c);
   r.mixing.rule = sampler.rule();
   const double seg_dt = rev_time / c.segregation_samples_per_revolution;
+  // Slabs one spacing thick either side of the mid cross-section and of the plane y = 0 through both axes.
+  diag::TracerSnapshotter snapshots(c.snapshot_revolutions,
+                                    {{0.5 * scene.cell_length, scene.dx, scene.cell_length}, {0.0, scene.dx, 0.0}},
+                                    1.0 / c.segregation_samples_per_revolution);
   std::vector<double> density_deviation;
   bool tracers_set = false, flow_converged = false;
   double next_sample = sample_dt, next_check = window, next_seg = 0.0;
 
   const auto t0 = std::chrono::steady_clock::now();
   const double pairs0 = sim.pair_interactions(), psteps0 = sim.particle_steps();
+  // The observer's output time is kept out of the rates, so they stay comparable with runs that write nothing.
+  double observer_seconds = 0.0;
+  const auto observe = [&] {
+    if (!observer) return;
+    const auto o0 = std::chrono::steady_clock::now();
+    observer(sim);
+    observer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - o0).count();
+  };
+  observe();
   while (sim.time() < t_end) {
     sim.step();
+    observe();
     const double t = sim.time();
     if (t >= next_sample) {
       next_sample += sample_dt;
@@ -150,6 +164,7 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
       r.mixing.N.push_back((t - r.mixing.tracer_time) * o.speed_rps);
       for (int k = 0; k < 3; ++k) r.mixing.S[k].push_back(s[k].S);
       r.mixing.last = s;
+      snapshots.sample(sim.particles(), r.mixing.N.back(), t);
     }
     progress.update(t * o.speed_rps);
   }
@@ -161,6 +176,7 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   pt.absolute = 0.0;
   r.p = diag::analyse_series(r.t, r.p_star, window, pt);
   if (c.mixing) {
+    r.mixing.snapshots = snapshots.snapshots();
     for (int k = 0; k < 3 && r.mixing.N.size() >= 3; ++k) {
       diag::DecayFitOptions fo;
       fo.min_S = r.mixing.last[k].S_random;
@@ -172,8 +188,9 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   r.steps = sim.steps();
   r.revolutions = sim.time() * o.speed_rps;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.particle_steps_per_s = (sim.particle_steps() - psteps0) / r.wall_seconds;
-  r.pairs_per_s = (sim.pair_interactions() - pairs0) / r.wall_seconds;
+  const double compute_seconds = r.wall_seconds - observer_seconds;
+  r.particle_steps_per_s = (sim.particle_steps() - psteps0) / compute_seconds;
+  r.pairs_per_s = (sim.pair_interactions() - pairs0) / compute_seconds;
   return r;
 }
 

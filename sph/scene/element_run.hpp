@@ -9,6 +9,7 @@
 // long against τ, not geometric periods. A kneading block's flow repeats after the geometric period 1/(z n) and is
 // averaged over whole periods.
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "sph/diagnostics/exponential_fit.hpp"
 #include "sph/diagnostics/segregation.hpp"
 #include "sph/diagnostics/time_average.hpp"
+#include "sph/diagnostics/tracer_snapshots.hpp"
 #include "sph/scene/element_scene.hpp"
 
 namespace tsesim::sph {
@@ -34,6 +36,9 @@ struct ElementRunControl {
   double box_m = 5e-4;
   double box_tolerance = 2.0;             // particles either side of (box/dx)^3
   int segregation_samples_per_revolution = 20;
+  // Tracer snapshots (slabs through the mid cross-section and the plane y = 0) at these N after the tracers are
+  // set; those the run does not reach are skipped.
+  std::vector<double> snapshot_revolutions{0.0, 0.5, 1.0, 2.0, 5.0};
 };
 
 inline constexpr std::array<const char*, 3> kTracerKinds{"axial", "cross", "quarter"};
@@ -45,6 +50,7 @@ struct MixingResult {
   std::array<diag::DecayFit, 3> fits;
   diag::BoxRule rule{};
   double tracer_time = 0.0;                    // [s]
+  std::vector<diag::TracerSnapshot> snapshots;
 };
 
 struct RunClock {
@@ -68,7 +74,11 @@ struct ElementRunResult {
   MixingResult mixing;
 };
 
+// Called before the first step and after every step, for output that has to be written during the run.
+using StepObserver = std::function<void(const Simulation&)>;
+
 ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const geometry::ElementGeometry& g,
-                             const ElementRunOptions& o, const ElementRunControl& c);
+                             const ElementRunOptions& o, const ElementRunControl& c,
+                             const StepObserver& observer = {});
 
 }  // namespace tsesim::sph

@@ -1,0 +1,104 @@
+// What `tsesim element` leaves in its folder: the v_z cross-section after every run, ParaView particle files only
+// with --vtp-every-rev, and nothing at all (not even their staging folder) when the guard stops the run.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "common/plot.hpp"
+#include "support/run_tsesim.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The wide-clearance test element at a coarse spacing runs in seconds; 0.0004 rev (about 30 steps) ends well
+// before its near-wall particles run away (a few hundred steps) and long before the averages could converge.
+const std::string kTinyRun =
+    "element " + std::string(TSESIM_SOURCE_DIR) + "/tests/sph/data/wide_C15.json --dx-mm 0.4 --max-rev 0.0004";
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A fresh folder per test (ctest runs the tests of this program in parallel), under a parent of its own so the
+// test can see whether anything was left beside it.
+fs::path fresh_parent() {
+  const fs::path parent = fs::temp_directory_path() /
+                          ("tsesim_element_output_" +
+                           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::remove_all(parent);
+  fs::create_directories(parent);
+  return parent;
+}
+
+std::set<std::string> names_in(const fs::path& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.insert(e.path().filename().string());
+  return out;
+}
+
+}  // namespace
+
+TEST(CliElementOutput, RunWritesTheAxialVelocitySectionAndNoParticleFiles) {
+  const fs::path parent = fresh_parent(), out = parent / "run";
+  const auto r = tsesim::testing::run_tsesim("-q " + kTinyRun + " -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_EQ(summary["stop_reason"], "revolution limit reached");
+  EXPECT_TRUE(fs::exists(out / "section_vz.csv"));
+  EXPECT_TRUE(fs::exists(out / "section_vz_outlines.csv"));
+  if (tsesim::gnuplot_available()) {
+    EXPECT_TRUE(fs::exists(out / "section_vz.png"));
+  }
+  EXPECT_FALSE(fs::exists(out / "particles"));
+  for (const auto& name : names_in(out)) {
+    EXPECT_EQ(name.find(".vtp"), std::string::npos) << name;
+    EXPECT_EQ(name.find("tracer_"), std::string::npos) << name;  // a characteristic-only run has no tracers
+  }
+  EXPECT_EQ(names_in(parent), std::set<std::string>{"run"});
+  fs::remove_all(parent);
+}
+
+TEST(CliElementOutput, VtpEveryRevWritesAPvdThatListsEveryVtpFile) {
+  const fs::path parent = fresh_parent(), out = parent / "run";
+  const auto r = tsesim::testing::run_tsesim("-q " + kTinyRun + " --vtp-every-rev 0.0002 -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string pvd = read(out / "particles" / "particles.pvd");
+  std::set<std::string> listed;
+  const std::regex file_attr("file=\"([^\"]+)\"");
+  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), file_attr); it != std::sregex_iterator(); ++it)
+    listed.insert((*it)[1]);
+  // Frames at 0, 0.0002 and 0.0004 rev (the last one when the final step reaches it).
+  EXPECT_GE(listed.size(), 2u) << pvd;
+  EXPECT_LE(listed.size(), 3u) << pvd;
+  std::set<std::string> vtp = names_in(out / "particles");
+  vtp.erase("particles.pvd");
+  EXPECT_EQ(vtp, listed);
+  for (const auto& f : listed) EXPECT_NE(read(out / "particles" / f).find("<VTKFile type=\"PolyData\""), std::string::npos);
+  const auto manifest = nlohmann::json::parse(read(out / "run.json"));
+  const auto& files = manifest["files"];
+  EXPECT_NE(std::find(files.begin(), files.end(), "particles/particles.pvd"), files.end()) << files.dump();
+  EXPECT_EQ(names_in(parent), std::set<std::string>{"run"});  // the staging folder is gone
+  fs::remove_all(parent);
+}
+
+TEST(CliElementOutput, GuardStopWithParticleFilesLeavesNothingBehind) {
+  const fs::path parent = fresh_parent(), out = parent / "run";
+  const auto r = tsesim::testing::run_tsesim("-q element " + std::string(TSESIM_SOURCE_DIR) +
+                                             "/tests/sph/data/wide_C15.json --dx-mm 0.4 --max-rev 0.05 "
+                                             "--vtp-every-rev 0.001 -o " + out.string());
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_TRUE(names_in(parent).empty());
+  fs::remove_all(parent);
+}
