@@ -80,7 +80,6 @@ stability_cell() {
   case $class in
   stable | guard | refused) ;;
   *)
-    record_failure "stability cell gap $g dx, c $c m/s, p_bg $p Pa, k $k, dt factor $d: $class ($diag); scene kept in stability/failed/"
     mkdir -p "$OUT/stability/failed"
     cp "$dir/scene.json" "$OUT/stability/failed/gap${g}_c${c}_p${p}_k${k}_dt${d}.json"
     ;;
@@ -141,6 +140,20 @@ EOF
   render_png "$OUT" "$stem"
 }
 
+# One failure line per failing class, with its cells counted along each axis (the cells are in the CSV).
+stability_record_failures() {
+  local csv=$1 class
+  for class in nan hang crash garbage; do
+    [ "$(stability_count "$csv" $class)" = 0 ] && continue
+    record_failure "stability map: $(stability_count "$csv" $class) cells $class$([ $class = garbage ] && echo " (exit 0 but off the exact mean velocity by more than $(calc "100 * $STABILITY_TOLERANCE") %)"); $(
+      awk -F, -v k=$class 'NR == 1 { for (i = 1; i <= 5; ++i) name[i] = $i }
+        NR > 1 && $6 == k { for (i = 1; i <= 5; ++i) { if (!((i, $i) in n)) order[i] = order[i] " " $i; n[i, $i]++ } }
+        END { for (i = 1; i <= 5; ++i) { s = s (i > 1 ? "; " : "") "by " name[i] ":"; m = split(order[i], v, " ")
+                for (j = 1; j <= m; ++j) s = s " " v[j] " (" n[i, v[j]] ")" }
+              print s }' "$csv"); cells in stability.csv, scenes in stability/failed/"
+  done
+}
+
 stability_count() { awk -F, -v k="$2" 'NR > 1 && $6 == k { n++ } END { print n + 0 }' "$1"; }
 
 section_stability() {
@@ -161,6 +174,7 @@ section_stability() {
     done < <(stability_plan)
   } | write_atomic "$csv"
   rm -rf "$OUT/stability/cell"
+  stability_record_failures "$csv"
   stability_plot
   cat <<EOF
 ## Stability stress map
