@@ -91,6 +91,11 @@ class ElementCommand : public Command {
         ->check(CLI::PositiveNumber);
     sub.add_option("--h-over-dx", o_.h_over_dx, "Smoothing length h / dx")->check(CLI::Range(1.0, 2.0));
     sub.add_option("--pbg-Pa", o_.background_pressure, "Background pressure p_bg [Pa] (<0: thesis Table 3.2 value)");
+    sub.add_option("--packing-steps", o_.packing_steps,
+                   "Steps of packing the start against the walls at rest before the flow (0: none)")
+        ->check(CLI::NonNegativeNumber);
+    sub.add_option("--packing-pressure-Pa", o_.packing_pressure, "Constant pressure that packs the start [Pa]")
+        ->check(CLI::PositiveNumber);
     sub.add_option("--start-density-ratio", o_.initial_density_ratio,
                    "rho_init/rho0 of a dense initial lattice (0: plain lattice at dx; <0: thesis Table 3.2 rho_0 / rho)");
     sub.add_option("--cell-length-mm", cell_mm_,

@@ -17,6 +17,8 @@ nlohmann::json element_run_inputs(const std::string& element, const ElementScene
           {"h_over_dx", o.h_over_dx},
           {"background_pressure_Pa", scene.setup.fluid.background_pressure},
           {"initial_density_ratio", scene.initial_density_ratio},
+          {"packing_steps", o.packing_steps},
+          {"packing_pressure_Pa", o.packing_pressure},
           {"cell_length_mm", scene.cell_length * 1e3},
           {"dt_factor", o.dt_factor},
           {"dt_s", o.fixed_dt},

@@ -7,6 +7,7 @@
 #include "common/errors.hpp"
 #include "sph/scene/dense_start.hpp"
 #include "sph/scene/lattice.hpp"
+#include "sph/scene/particle_packing.hpp"
 
 namespace tsesim::sph {
 
@@ -76,6 +77,12 @@ ElementScene make_element_scene(const geometry::ElementGeometry& g, const Elemen
     sc.initial_wall_distance = 0.5 * sc.dx;
   }
   if (s.particles.size() == 0) throw InputError("the element's fluid domain holds no particle at this spacing");
+  if (o.packing_steps > 0) {
+    Setup still = s;
+    still.walls = g.walls(0.0, 1.01 * 2.0 * o.h_over_dx * sc.dx, o.wall_table_spacing_over_dx * sc.dx).all();
+    still.guard.max_density_deviation = 1.0;  // packing holds ρ0; only a particle inside a wall may stop it
+    s.particles = pack_particles(std::move(still), {o.packing_steps, o.packing_pressure, 0.95});
+  }
   return sc;
 }
 

@@ -29,6 +29,9 @@ struct ElementRunOptions {
   // Conveying screws read their distances from a table of this spacing / dx (geometry/helical_table.hpp);
   // 0: the exact helical minimisation at every query.
   double wall_table_spacing_over_dx = 0.05;
+  // Packing of the start against the walls standing still (particle_packing.hpp); 0 steps: none.
+  int packing_steps = 1000;
+  double packing_pressure = 2000.0;  // [Pa]
 };
 
 // Table 3.2's p_bg and start density ρ_0 for the thesis' elements by ID (C10, C15, C20, K30, K60; C15-SG as C15),

@@ -123,6 +123,21 @@ void Simulation::step() {
   if (step_ % std::max(1, s_.guard.check_interval) == 0 || inside_solid_ > 0) check_stability();
 }
 
+void Simulation::damp_velocities(double keep) {
+  const long n = static_cast<long>(p_.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (long i = 0; i < n; ++i) {
+    p_.vx[i] *= keep;
+    p_.vy[i] *= keep;
+    p_.vz[i] *= keep;
+  }
+}
+
+void Simulation::reset_densities() {
+  std::fill(p_.rho.begin(), p_.rho.end(), s_.fluid.density);
+  std::fill(p_.rhot.begin(), p_.rhot.end(), s_.fluid.density);
+}
+
 Vec3 Simulation::mean_velocity() const {
   double sx = 0, sy = 0, sz = 0;
   const long n = static_cast<long>(p_.size());

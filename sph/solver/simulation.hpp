@@ -66,6 +66,10 @@ class Simulation {
   bool any_rank(bool flag) const { return ranks_.any(flag); }
   // Tracer labels may be set at any time: they ride with the particles and never act on the flow.
   std::vector<std::int32_t>& labels() { return p_.label; }
+  // Scales every velocity by `keep` (0 ≤ keep ≤ 1): the damping of a packing run.
+  void damp_velocities(double keep);
+  // Sets every density to ρ0, so that the pressure is p_bg everywhere: the constant-pressure forces of packing.
+  void reset_densities();
 
   // Force [N] and torque about the wall's axis [N m] that the fluid exerts on wall k, at time().
   const Vec3& wall_force(std::size_t k) const { return wall_force_[k]; }

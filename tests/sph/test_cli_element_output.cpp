@@ -96,7 +96,7 @@ TEST(CliElementOutput, VtpEveryRevWritesAPvdThatListsEveryVtpFile) {
 TEST(CliElementOutput, GuardStopWithParticleFilesLeavesNothingBehind) {
   const fs::path parent = fresh_parent(), out = parent / "run";
   const auto r = tsesim::testing::run_tsesim("-q element " + std::string(TSESIM_SOURCE_DIR) +
-                                             "/tests/sph/data/wide_C15.json --dx-mm 0.4 --max-rev 0.05 "
+                                             "/tests/sph/data/wide_C15.json --dx-mm 0.4 --packing-steps 0 --max-rev 0.05 "
                                              "--vtp-every-rev 0.001 -o " + out.string());
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_TRUE(names_in(parent).empty());
