@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "sph/scene/element_scene.hpp"
@@ -30,9 +31,11 @@ double worst_density_deviation(int packing_steps, int steps) {
 }
 
 TEST(ElementRun, PackedStartStaysNearRho0WhereALatticeStartRunsAway) {
-  // Measured: 0.09 after 300 steps from the lattice, 0.003 from the packed start (c = 20 m/s, Δx = 0.385 mm).
-  EXPECT_GT(worst_density_deviation(0, 300), 0.04);
-  EXPECT_LT(worst_density_deviation(1000, 300), 0.02);
+  // Measured (printed below): 0.126 from the lattice, 0.0038 from the packed start (c = 20 m/s, Δx = 0.385 mm).
+  const double lattice = worst_density_deviation(0, 300), packed = worst_density_deviation(1000, 300);
+  std::printf("max |rho/rho0 - 1| over 300 steps: lattice start %.4f, packed start %.4f\n", lattice, packed);
+  EXPECT_GT(lattice, 0.04);
+  EXPECT_LT(packed, 0.02);
 }
 
 }  // namespace
