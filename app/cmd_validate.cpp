@@ -29,6 +29,11 @@ class ValidateCommand : public Command {
         ->check(CLI::PositiveNumber);
     sub.add_option("--dt-factor", opt_.dt_factor, "Time step as a fraction of the smallest limit of Eqs. 3.23-3.25 [-]")
         ->check(CLI::Range(1e-3, 1.0));
+    sub.add_flag("--packed-lattice-start", opt_.packed_lattice_start,
+                 "Start the annulus cases as the element scenes do (lattice, packed) instead of on rings");
+    sub.add_option("--lattice-min-wall-distance-over-dx", opt_.lattice_min_wall_distance_over_dx,
+                   "With --packed-lattice-start: drop lattice points closer than this to a wall [dx] (0.5: the element scenes' old start)")
+        ->check(CLI::Range(0.0, 1.0));
     sub.add_option("--kernel", kernel_, "SPH kernel [-]")->check(CLI::IsMember({"cubic_spline", "wendland_c2"}));
   }
 

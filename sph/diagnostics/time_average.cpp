@@ -19,12 +19,6 @@ void check_series(std::span<const double> t, std::span<const double> y) {
 
 }  // namespace
 
-double geometric_period(int flights, double speed_rps) {
-  if (flights < 1) throw InputError(fmt::format("flights must be at least 1, got {}", flights));
-  if (!(speed_rps > 0.0)) throw InputError(fmt::format("screw speed must be positive, got {} rev/s", speed_rps));
-  return 1.0 / (flights * speed_rps);
-}
-
 Startup detect_startup(std::span<const double> t, std::span<const double> y, std::size_t batch) {
   check_series(t, y);
   if (batch == 0) throw InputError("MSER batch size must be at least 1");

@@ -18,9 +18,6 @@
 
 namespace tsesim::diag {
 
-// T = 1/(z n), z flights, n in rev/s.
-double geometric_period(int flights, double speed_rps);
-
 struct Startup {
   std::size_t index = 0;  // first sample after the start-up
   double time = 0.0;      // its time

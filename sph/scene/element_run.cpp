@@ -80,7 +80,11 @@ RunClock run_clock(const geometry::ElementGeometry& g, const ElementRunOptions& 
   const double H = g.derived().channel_depth;
   const double tau = o.density * H * H / (std::numbers::pi * std::numbers::pi * o.viscosity);
   const bool steady = g.element().type == geometry::ElementType::conveying;
-  const double window = steady ? c.window_relaxation_times * tau : diag::geometric_period(g.machine().flights, o.speed_rps);
+  // A kneading block's cell holds whole discs, disc k turned k·stagger from the first: turning both screws by one
+  // stagger is the same block shifted by one disc, which the periodic cell does not see. So V* and P* repeat after
+  // stagger/(2π n), a quarter of 1/(z n) for K30 and a half for K60.
+  const double window =
+      steady ? c.window_relaxation_times * tau : std::abs(g.element().stagger) / (2.0 * std::numbers::pi * o.speed_rps);
   return {tau, window, window / c.samples_per_window, steady};
 }
 
@@ -132,8 +136,11 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
       r.v_star.push_back(diag::throughput_star(scene.free_area * sim.mean_velocity().z(), scales));
       r.p_star.push_back(diag::power_star(screw_power(sim), scales));
       density_deviation.push_back(sim.max_density_deviation());
-      spdlog::debug("t = {:.5g} s: V* = {:.5g}, P* = {:.5g}, max |rho/rho0 - 1| = {:.4f}", t, r.v_star.back(),
-                    r.p_star.back(), density_deviation.back());
+      // The fastest particle against the barrel's tip speed shows near-wall noise long before the density does.
+      spdlog::debug("t = {:.5g} s (step {}): V* = {:.5g}, P* = {:.5g}, max |rho/rho0 - 1| = {:.4f}, max |v| = {:.3g} "
+                    "tip speeds",
+                    t, sim.steps(), r.v_star.back(), r.p_star.back(), density_deviation.back(),
+                    sim.max_speed() / (std::numbers::pi * m.barrel_bore * o.speed_rps));
     }
     if (!flow_converged && t >= next_check) {
       next_check += window;

@@ -6,8 +6,8 @@
 // The clock of a run. The slowest viscous mode across the channel depth H decays with τ = ρH²/(π²η) (a slab between
 // no-slip walls), so the start-up lasts a few τ. A conveying element in its periodic cell is a steady flow: turning
 // a helical screw is a shift along the axis, which the periodic cell does not see, so its averages need windows
-// long against τ, not geometric periods. A kneading block's flow repeats after the geometric period 1/(z n) and is
-// averaged over whole periods.
+// long against τ, not geometric periods. A kneading block's integrals V* and P* repeat after one stagger of turn,
+// stagger/(2π n), and are averaged over whole such periods.
 #include <array>
 #include <functional>
 #include <string>

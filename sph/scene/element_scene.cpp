@@ -70,11 +70,14 @@ ElementScene make_element_scene(const geometry::ElementGeometry& g, const Elemen
     // The start is that far from ρ0 by construction; the guard's margin counts from there.
     s.guard.max_density_deviation += sc.initial_density_ratio - 1.0;
   } else {
-    // Lattice points closer than dx/2 to a wall would sit where a plane wall's lattice has none.
-    s.particles = fill_lattice(s.box, sc.dx, fluid_side_of(s.walls, 0.5 * sc.dx));
+    // Every lattice point in the fluid stands for the cube dx³ around it, so keeping them all fills the free volume
+    // on average; the packing then moves those too close to a wall. Keeping only points dx/2 or more from a wall,
+    // as a plane wall's lattice would, loses dx/2 of fluid along every wall of a curved one: the particles'
+    // Σ m/ρ was 0.70 of A_free·L on the wide test element at Δx = 0.385 mm, and is 0.99 now.
+    s.particles = fill_lattice(s.box, sc.dx, fluid_side_of(s.walls, 0.0));
     sc.initial_density_ratio = 1.0;
     sc.initial_spacing = sc.dx;
-    sc.initial_wall_distance = 0.5 * sc.dx;
+    sc.initial_wall_distance = 0.0;
   }
   if (s.particles.size() == 0) throw InputError("the element's fluid domain holds no particle at this spacing");
   if (o.packing_steps > 0) {

@@ -10,6 +10,7 @@
 #include "common/errors.hpp"
 #include "sph/geometry/simple_walls.hpp"
 #include "sph/scene/lattice.hpp"
+#include "sph/scene/particle_packing.hpp"
 #include "sph/solver/simulation.hpp"
 
 namespace tsesim::sph {
@@ -157,9 +158,23 @@ Setup annulus_setup(const ValidationOptions& opt, double R1, double R2, double o
   s.box.hi = {R2, R2, L};
   s.box.periodic = {false, false, true};
   const geometry::Vec3 o(0, 0, 0), ez(0, 0, 1);
-  s.walls = {std::make_shared<CylinderWall>("inner", o, ez, R1, true, omega),
-             std::make_shared<CylinderWall>("outer", o, ez, R2, false)};
-  s.particles = fill_rings(R1, R2, 0.0, L, kDx);
+  const auto walls = [&](double w) -> geometry::WallSet {
+    return {std::make_shared<CylinderWall>("inner", o, ez, R1, true, w),
+            std::make_shared<CylinderWall>("outer", o, ez, R2, false)};
+  };
+  s.walls = walls(omega);
+  if (!opt.packed_lattice_start) {
+    s.particles = fill_rings(R1, R2, 0.0, L, kDx);
+    return s;
+  }
+  s.particles = fill_lattice(s.box, kDx, fluid_side_of(s.walls, opt.lattice_min_wall_distance_over_dx * kDx));
+  // With p_bg as in the element scenes (Table 3.2's 1400 Pa against ρc² = 4e5 Pa): packed particles sit closer to
+  // the walls than rings, and without a background pressure a slight expansion pulls them into the wall.
+  s.fluid.background_pressure = 0.0035 * kRho * opt.sound_speed * opt.sound_speed;
+  Setup still = s;
+  still.walls = walls(0.0);
+  // The element scenes pack at 2000 Pa with ρc² = 4e5 Pa; the same ratio keeps the packing as gentle here.
+  s.particles = pack_particles(std::move(still), {1000, 0.005 * kRho * opt.sound_speed * opt.sound_speed, 0.95});
   return s;
 }
 

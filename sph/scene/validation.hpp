@@ -16,6 +16,12 @@ struct ValidationOptions {
   // Knobs of the runtime-against-error benchmarks (bench/run_benchmarks); the defaults are the validated set-up.
   double sound_speed = 1.0;       // [m/s]; 1 m/s keeps Mach at 0.01 for the 1 cm/s reference velocity
   double dt_factor = 1.0;         // Numerics::dt_factor: fraction of the smallest step limit, at most 1
+  // The annulus cases' start: rings (every particle Δx/2 from a wall, the validated set-up) or the element scenes'
+  // start (every cubic lattice point in the fluid, then packed with the walls at rest), to measure what that start
+  // costs against the exact torque and throughput.
+  bool packed_lattice_start = false;
+  // Lattice points closer than this to a wall are dropped (/ Δx); the element scenes keep them all (0).
+  double lattice_min_wall_distance_over_dx = 0.0;
 };
 
 struct ValidationResult {

@@ -1,6 +1,5 @@
-// tsesim calibrate and tsesim library end to end. Real NANO16 elements at the coarse spacings a test affords are
-// stopped by the stability guard (unresolved gaps), which is what the first test checks; the campaign logic itself
-// is tested with exact characteristics in test_campaign.cpp.
+// tsesim calibrate and tsesim library end to end: a campaign whose run the guard must stop, and bad requests; the
+// campaign logic itself is tested with exact characteristics in test_campaign.cpp.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -14,12 +13,13 @@ using tsesim::testing::run_tsesim;
 namespace fs = std::filesystem;
 
 TEST(CalibCli, AnElementWhoseRunFailsLeavesNoLibraryAndNoCacheEntry) {
-  // Whatever stops the run (the guard at this spacing, or a set-up the scene refuses), the campaign reports it
-  // with the element, f_z and the run's own diagnosis, and exits with the failure's code (3 unstable, 2 input).
+  // At c = 0.5 m/s, rho c^2 = 250 Pa: the screws' drag pressure of some 100 Pa alone is a density change near
+  // the guard's 0.1, and the flow speed near the Mach limit 0.5 c. The campaign reports the stop with the element,
+  // f_z and the run's own diagnosis, and exits with code 3.
   TempDir tmp;
-  const auto r = run_tsesim("-q -j 1 calibrate --machine nano16 --elements C15 --quick --dx-mm 0.4 -o " +
-                            tmp.path().string());
-  EXPECT_TRUE(r.code == 3 || r.code == 2) << r.output;
+  const auto r = run_tsesim("-q -j 1 calibrate --machine nano16 --elements C15 --quick --dx-mm 0.4 "
+                            "--sound-speed-m-s 0.5 -o " + tmp.path().string());
+  EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("error: C15 f_z = 0 m/s2: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("library not written: C15 not calibrated"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(tmp.path() / "library.json"));

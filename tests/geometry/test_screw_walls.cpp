@@ -181,6 +181,28 @@ TEST(KneadingScrew, DistanceIsTheMinimumOverDiscPrismsAndPeriodic) {
   EXPECT_GT(near, 300);
 }
 
+TEST(KneadingScrew, TurningByOneStaggerIsShiftingTheBlockByOneDisc) {
+  // Why a kneading run averages over one stagger of turn (element_run.hpp): after stagger/(2π n) both screws
+  // look as at t = 0 moved along the axis by one disc, for either hand.
+  for (const auto& e : {testing::kneading(pi / 6.0, 4), testing::kneading(pi / 3.0, 2), testing::kneading(pi / 6.0, 4, -1)}) {
+    const auto w = walls_of(e);
+    const double turn = e.stagger / (2.0 * pi * 2.5);
+    for (const auto* screw : {w.screw1.get(), w.screw2.get()}) {
+      double mismatch = 0.0, half_turn_mismatch = 0.0;
+      for (const auto& x : points_near(*screw, e.length, 0.5e-3, 200, 12)) {
+        const double d0 = screw->sample(x, 0.0).distance;
+        const double shifted = std::min(std::abs(screw->sample(x + Vec3(0, 0, e.disc_width), turn).distance - d0),
+                                        std::abs(screw->sample(x - Vec3(0, 0, e.disc_width), turn).distance - d0));
+        mismatch = std::max(mismatch, shifted);
+        half_turn_mismatch =
+            std::max(half_turn_mismatch, std::abs(screw->sample(x + Vec3(0, 0, e.disc_width), 0.5 * turn).distance - d0));
+      }
+      EXPECT_LT(mismatch, 1e-12);
+      EXPECT_GT(half_turn_mismatch, 0.1e-3);  // half a stagger is not a symmetry: the check can tell
+    }
+  }
+}
+
 TEST(KneadingScrew, DiscsSelfWipeWithTheirClearance) {
   // Every disc pair is a self-wiping pair, so screw 2's disc surfaces stay ≥ the disc–disc clearance away.
   const auto e = testing::kneading(pi / 3.0, 6);

@@ -35,12 +35,6 @@ Series synthetic(double mean, double a, double tau, double ripple, double T, dou
 
 }  // namespace
 
-TEST(DiagnosticsTimeAverage, GeometricPeriodIsATurnByOneFlight) {
-  EXPECT_DOUBLE_EQ(geometric_period(3, 2.5), 1.0 / 7.5);
-  EXPECT_THROW(geometric_period(0, 2.5), tsesim::InputError);
-  EXPECT_THROW(geometric_period(3, 0.0), tsesim::InputError);
-}
-
 TEST(DiagnosticsTimeAverage, WholePeriodsCancelARippleExactly) {
   // Uniform samples over whole periods: the sine sums to zero, so the mean is exact and the spread is zero.
   const double T = 0.1;

@@ -1,4 +1,4 @@
-// The benchmark knobs of the validation cases (speed of sound, time-step factor) reach the solver, and
+// The benchmark knobs of the validation cases (speed of sound, time-step factor, start) reach the solver, and
 // `tsesim validate` refuses a time step beyond the limits.
 #include <gtest/gtest.h>
 
@@ -28,6 +28,19 @@ TEST(ValidationOptions, TimeStepFactorAndSoundSpeedSetTheStep) {
   // Neither knob may move the answer much at this Mach number (0.01 or less): the validated 8-across error is
   // 2.5 %, so 5 % bounds all three.
   for (const auto* r : {&base, &half, &stiff}) EXPECT_LT(r->rel_error, 0.05) << r->steps << " steps";
+}
+
+// The element scenes' start (every lattice point in the fluid, packed with the walls at rest) against the exact
+// Taylor-Couette torque. Measured 5.5 % low at 8 across and 2.6 % at 16 (first order), against 1.9 % and 0.9 % from
+// rings. The factor 0.25: at c = 1 m/s the viscous limit sets a step at which the wall repulsion cannot stop a
+// lattice particle that starts on the wall (at c = 20 m/s, as in the element scenes, the CFL step can).
+TEST(ValidationOptions, ElementStartGivesTheTaylorCouetteTorqueToFirstOrder) {
+  ValidationOptions opt;
+  opt.resolution = 8;
+  opt.dt_factor = 0.25;
+  opt.packed_lattice_start = true;
+  const auto torque = run_validation("taylor_couette", opt).at(0);
+  EXPECT_LT(torque.rel_error, 0.08) << torque.measured << " against " << torque.exact;
 }
 
 TEST(ValidationOptions, CommandRejectsATimeStepBeyondTheLimits) {
