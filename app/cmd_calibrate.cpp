@@ -55,6 +55,9 @@ class CalibrateCommand : public Command {
     points_opt_ = sub.add_option("--points", points_, "Operating points per element (at least 3 for a conveying "
                                                       "element, 2 for a flow-neutral one)")
                       ->check(CLI::Range(2, 20));
+    sub.add_option("--overshoot", overshoot_, "Farthest operating point as a multiple of the back-flow dp* (a "
+                                              "conveying element's plan aims beyond back-flow)")
+        ->check(CLI::Range(1.01, 4.0));
     sub.add_flag("--mixing", mixing_, "Run each element's mixing run (tracers) unless cached; without it the k values "
                                       "of cached mixing runs are kept");
     sub.add_flag("--quick", quick_, "Coarse and loose, for trying things: dx 0.3 mm, tol 0.1, 0.5 rev, 3 points, "
@@ -118,6 +121,7 @@ class CalibrateCommand : public Command {
     calib::RankLayout ranks{mpi_rank(), mpi_size(), allgather_strings};
     calib::PlanRule rule;
     rule.points = points_;
+    rule.overshoot = overshoot_;
     const auto results = calib::run_campaign(tasks, rule, calib::RunCache(cache_dir), runner.runner(), ranks);
 
     // Fits of the simulated elements, then the library's list with the mirrored twins.
@@ -183,7 +187,7 @@ class CalibrateCommand : public Command {
     folder.finish({{"machine", machine_}, {"elements", sel.library}, {"simulated", sel.simulate},
                    {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
                    {"sound_speed_m_s", sound_speed_}, {"tol", tol_}, {"max_rev", max_rev_}, {"points", points_},
-                   {"mixing", mixing_}, {"quick", quick_}},
+                   {"overshoot", overshoot_}, {"mixing", mixing_}, {"quick", quick_}},
                   {{"library_written", write}, {"missing", missing}, {"failures", failures}});
     if (failures.empty() && missing.empty()) return 0;
     const std::string what =
@@ -252,6 +256,7 @@ class CalibrateCommand : public Command {
   double tol_ = sph::ElementRunControl{}.tolerance.relative, max_rev_ = sph::ElementRunControl{}.max_revolutions;
   double mixing_rev_ = sph::ElementRunControl{}.mixing_revolutions;
   int points_ = 4;
+  double overshoot_ = calib::PlanRule{}.overshoot;
   bool mixing_ = false, quick_ = false, partial_ = false, check_mirror_ = false;
   CLI::Option *dx_opt_ = nullptr, *tol_opt_ = nullptr, *rev_opt_ = nullptr, *points_opt_ = nullptr;
 };

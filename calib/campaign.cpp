@@ -147,6 +147,33 @@ std::vector<ElementCampaign> run_campaign(std::span<const ElementTask> tasks, co
                                           const RunCache& cache, const PointRunner& runner, const RankLayout& ranks) {
   std::vector<ElementCampaign> out(tasks.size());
   std::vector<bool> open(tasks.size(), true);
+  // Every finished run of the same element and settings counts, whatever plan asked for it. Rank 0 reads the
+  // cache before any rank can add to it, and all ranks start from its list, so that their plans agree.
+  nlohmann::json found = nlohmann::json::array();
+  if (ranks.rank == 0)
+    for (std::size_t t = 0; t < tasks.size(); ++t) {
+      std::vector<RunCache::Entry> entries;
+      try {
+        entries = cache.find_other_forces(runner.inputs(t, 0.0, false));
+      } catch (const std::exception&) {
+        continue;  // a set-up that fails fails again in the first round, with its message
+      }
+      std::string fzs;
+      for (auto& e : entries) {
+        PointResult r;
+        r.fz = e.fz;
+        r.inputs = std::move(e.inputs);
+        r.summary = std::move(e.summary);
+        r.file = e.file;
+        r.cached = true;
+        found.push_back(to_json(t, r));
+        fzs += fmt::format("{}{:g}", fzs.empty() ? "" : ", ", e.fz);
+      }
+      if (!entries.empty())
+        spdlog::info("{}: {} cached run(s) to start from: f_z = {} m/s2", tasks[t].name, entries.size(), fzs);
+    }
+  for (const auto& j : nlohmann::json::parse(ranks.allgather(ranks.rank == 0 ? found.dump() : "[]").at(0)))
+    out.at(j.at("index").get<std::size_t>()).points.push_back(from_json(j));
   for (bool first = true;; first = false) {
     std::vector<Request> batch;
     for (std::size_t t = 0; t < tasks.size(); ++t) {
@@ -156,6 +183,7 @@ std::vector<ElementCampaign> run_campaign(std::span<const ElementTask> tasks, co
       if (step.dp_star.empty()) {
         open[t] = false;
         if (ranks.rank == 0) spdlog::info("{}: {}", tasks[t].name, step.note);
+        if (first) batch.push_back({t, 0.0, true});  // the mixing run, looked up even when no point is missing
         continue;
       }
       std::string fzs;

@@ -2,7 +2,9 @@
 // A calibration campaign: the operating-point plans (campaign_plan.hpp) of several elements, run in rounds. Each
 // round collects the next points of every element that is still open (and, in the first round, each element's
 // mixing run), runs them, and feeds the results back to the plans. A point whose inputs are in the run cache is
-// taken from there and not run again, so a campaign resumes where it stopped.
+// taken from there and not run again, so a campaign resumes where it stopped. The plans also start from every
+// cached run of the same element and settings at other forces, so that a changed plan (more points, another
+// overshoot) builds on what has run instead of asking for new forces from scratch.
 //
 // Under MPI the points of a round are spread over the ranks, rank r taking the points i with i % size == r (each
 // simulation then runs on its rank alone, see common/parallel.hpp), and the results are gathered on every rank

@@ -27,8 +27,9 @@ nlohmann::json control_json(const sph::ElementRunControl& c) {
 ElementPointRunner::ElementPointRunner(std::vector<ElementRunSetup> elements, sph::ElementRunControl control)
     : elements_(std::move(elements)), control_(control) {}
 
-ElementPointRunner::Point& ElementPointRunner::point(std::size_t task, double fz, bool mixing) {
-  if (last_ && last_->task == task && last_->fz == fz && last_->mixing == mixing) return *last_;
+ElementPointRunner::Point& ElementPointRunner::point(std::size_t task, double fz, bool mixing, bool packed) {
+  if (last_ && last_->task == task && last_->fz == fz && last_->mixing == mixing && (last_->packed || !packed))
+    return *last_;
   last_.reset();
   const auto& e = elements_.at(task);
   sph::ElementRunOptions o = e.options;
@@ -36,19 +37,23 @@ ElementPointRunner::Point& ElementPointRunner::point(std::size_t task, double fz
   o.cell_length = mixing ? e.geometry.derived().length : 0.0;
   sph::ElementRunControl c = control_;
   c.mixing = mixing;
-  last_.emplace(Point{task, fz, mixing, o, c, sph::make_element_scene(e.geometry, o)});
+  // A cache lookup needs the scene's spacing, cell and pressures, not its particles packed: it skips the packing,
+  // which costs as much as a few hundred steps of the run.
+  sph::ElementRunOptions built = o;
+  if (!packed) built.packing_steps = 0;
+  last_.emplace(Point{task, fz, mixing, packed, o, c, sph::make_element_scene(e.geometry, built)});
   return *last_;
 }
 
 nlohmann::json ElementPointRunner::inputs(std::size_t task, double fz, bool mixing) {
-  const Point& p = point(task, fz, mixing);
+  const Point& p = point(task, fz, mixing, false);
   nlohmann::json in = sph::element_run_inputs(elements_[task].element, p.scene, p.options, p.control);
   in["control"] = control_json(p.control);
   return in;
 }
 
 nlohmann::json ElementPointRunner::run(std::size_t task, double fz, bool mixing) {
-  const Point& p = point(task, fz, mixing);
+  const Point& p = point(task, fz, mixing, true);
   const auto& e = elements_[task];
   sph::Simulation sim(p.scene.setup);
   spdlog::debug("{} f_z = {:g}: {} particles, dx = {:.4g} mm, dt = {:.3g} s", e.element, fz, sim.particles().size(),

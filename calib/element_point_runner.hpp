@@ -36,11 +36,12 @@ class ElementPointRunner {
     std::size_t task;
     double fz;
     bool mixing;
+    bool packed;  // the scene's particles are packed (only a run needs them)
     sph::ElementRunOptions options;
     sph::ElementRunControl control;
     sph::ElementScene scene;
   };
-  Point& point(std::size_t task, double fz, bool mixing);
+  Point& point(std::size_t task, double fz, bool mixing, bool packed);
 
   std::vector<ElementRunSetup> elements_;
   sph::ElementRunControl control_;

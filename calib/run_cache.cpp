@@ -1,5 +1,6 @@
 #include "calib/run_cache.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <system_error>
 
@@ -26,9 +27,17 @@ std::string inputs_hash(const nlohmann::json& inputs) {
 
 RunCache::RunCache(fs::path dir) : dir_(std::move(dir)) {}
 
-std::string RunCache::file_name(const nlohmann::json& inputs) const {
+namespace {
+// The element's ID without its machine: "nano16/C15" -> "C15".
+std::string element_id(const nlohmann::json& inputs) {
   std::string element = inputs.at("element").get<std::string>();
   if (const auto slash = element.find_last_of('/'); slash != std::string::npos) element = element.substr(slash + 1);
+  return element;
+}
+}  // namespace
+
+std::string RunCache::file_name(const nlohmann::json& inputs) const {
+  const std::string element = element_id(inputs);
   const bool mixing = inputs.at("mixing").get<bool>();
   return fmt::format("{}_fz{:g}{}_{}.json", element, inputs.at("fz_m_s2").get<double>(), mixing ? "_mixing" : "",
                      inputs_hash(inputs));
@@ -51,6 +60,29 @@ std::optional<nlohmann::json> RunCache::find(const nlohmann::json& inputs) const
   root.allow("provenance");
   root.done();
   return summary.raw();
+}
+
+std::vector<RunCache::Entry> RunCache::find_other_forces(const nlohmann::json& inputs) const {
+  std::vector<Entry> out;
+  std::error_code ec;
+  if (!fs::is_directory(dir_, ec)) return out;
+  nlohmann::json pattern = inputs;
+  pattern.erase("fz_m_s2");
+  const std::string prefix = element_id(inputs) + "_fz";
+  for (const auto& f : fs::directory_iterator(dir_, ec)) {
+    const std::string name = f.path().filename().string();
+    if (!f.is_regular_file() || name.rfind(prefix, 0) != 0 || f.path().extension() != ".json") continue;
+    nlohmann::json stored = config::load(f.path()).raw().value("inputs", nlohmann::json::object());
+    if (!stored.contains("fz_m_s2")) continue;
+    const double fz = stored.at("fz_m_s2").get<double>();
+    nlohmann::json rest = stored;
+    rest.erase("fz_m_s2");
+    if (rest != pattern) continue;
+    // Read through find(), which checks the entry as a direct lookup would.
+    if (auto summary = find(stored)) out.push_back({fz, name, stored, std::move(*summary)});
+  }
+  std::sort(out.begin(), out.end(), [](const Entry& a, const Entry& b) { return a.fz < b.fz; });
+  return out;
 }
 
 std::string RunCache::store(const nlohmann::json& inputs, const nlohmann::json& summary) const {

@@ -11,6 +11,7 @@
 // Entries are written atomically; a file that is not a whole entry is an error naming it, never silently rerun.
 #include <filesystem>
 #include <optional>
+#include <vector>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -32,6 +33,14 @@ class RunCache {
   // The summary of the cached run with exactly these inputs, if there is one. Throws InputError (naming the
   // file and what is wrong) for a file of that name that is not a complete entry for these inputs.
   std::optional<nlohmann::json> find(const nlohmann::json& inputs) const;
+  // Every cached characteristic run whose inputs equal `inputs` but for f_z, in the order of their f_z. A campaign
+  // starts from these, so that a change of plan (more points, another overshoot) reuses what has run.
+  struct Entry {
+    double fz;
+    std::string file;
+    nlohmann::json inputs, summary;
+  };
+  std::vector<Entry> find_other_forces(const nlohmann::json& inputs) const;
   // Writes the entry atomically (creating the folder); returns its file name.
   std::string store(const nlohmann::json& inputs, const nlohmann::json& summary) const;
 

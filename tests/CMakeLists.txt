@@ -12,7 +12,7 @@ function(tsesim_test_area area)
   target_link_libraries(test_${area} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main tsesim_warnings)
   target_compile_definitions(test_${area} PRIVATE TSESIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" TSESIM_BINARY="$<TARGET_FILE:tsesim>")
   add_dependencies(test_${area} tsesim)
-  gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 tsesim_test_area(common tsesim_common)

@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "sph/diagnostics/dimensionless.hpp"
+#include "sph/diagnostics/fast_particles.hpp"
 #include "sph/diagnostics/tracers.hpp"
 
 namespace tsesim::sph {
@@ -136,11 +137,16 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
       r.v_star.push_back(diag::throughput_star(scene.free_area * sim.mean_velocity().z(), scales));
       r.p_star.push_back(diag::power_star(screw_power(sim), scales));
       density_deviation.push_back(sim.max_density_deviation());
-      // The fastest particle against the barrel's tip speed shows near-wall noise long before the density does.
-      spdlog::debug("t = {:.5g} s (step {}): V* = {:.5g}, P* = {:.5g}, max |rho/rho0 - 1| = {:.4f}, max |v| = {:.3g} "
-                    "tip speeds",
-                    t, sim.steps(), r.v_star.back(), r.p_star.back(), density_deviation.back(),
-                    sim.max_speed() / (std::numbers::pi * m.barrel_bore * o.speed_rps));
+      if (spdlog::should_log(spdlog::level::debug)) {
+        // Particles faster than twice the tip speed show the near-wall noise long before the density does.
+        const double tip = std::numbers::pi * m.barrel_bore * o.speed_rps;
+        const auto fast = diag::fast_particle_census(sim.particles(), sim.setup().walls, t, 2.0 * tip);
+        spdlog::debug("t = {:.5g} s (step {}): V* = {:.5g}, P* = {:.5g}, max |rho/rho0 - 1| = {:.4f}, max |v| = {:.3g} "
+                      "tip speeds; {} particles above 2, at {:.2f} dx from a wall, |v_n| {:.3g} |v_t| {:.3g} tip speeds",
+                      t, sim.steps(), r.v_star.back(), r.p_star.back(), density_deviation.back(), fast.max_speed / tip,
+                      fast.count, fast.mean_wall_distance / scene.dx, fast.mean_normal_speed / tip,
+                      fast.mean_tangential_speed / tip);
+      }
     }
     if (!flow_converged && t >= next_check) {
       next_check += window;

@@ -167,12 +167,4 @@ double Simulation::max_density_deviation() const {
   return m;
 }
 
-double Simulation::max_speed() const {
-  double m2 = 0;
-  const long n = static_cast<long>(p_.size());
-#pragma omp parallel for reduction(max : m2) schedule(static) num_threads(threads_)
-  for (long i = 0; i < n; ++i) m2 = std::max(m2, p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
-  return std::sqrt(m2);
-}
-
 }  // namespace tsesim::sph

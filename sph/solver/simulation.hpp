@@ -77,7 +77,6 @@ class Simulation {
   Vec3 mean_velocity() const;
   double kinetic_energy() const;
   double max_density_deviation() const;
-  double max_speed() const;  // [m/s]
 
   // Work counters since construction (or since the checkpoint that was resumed).
   double pair_interactions() const { return pairs_; }

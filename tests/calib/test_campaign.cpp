@@ -238,3 +238,25 @@ TEST(CalibCampaign, ForcesAreRoundedToThreeSignificantDigits) {
   EXPECT_DOUBLE_EQ(round_significant(0.0, 3), 0.0);
   EXPECT_DOUBLE_EQ(round_significant(99960.0, 3), 1e5);
 }
+
+TEST(CalibCampaign, AChangedPlanStartsFromTheCachedRunsOfOtherForces) {
+  // A second campaign that aims at another overshoot asks for other forces; it keeps every run of the first and
+  // runs only what its own plan still lacks, fewer than it runs from an empty cache.
+  TempDir tmp;
+  const auto used = tmp.path() / "used", fresh = tmp.path() / "fresh";
+  OracleRunner first{{c15()}};
+  const auto tasks = tasks_of(first.oracles);
+  const auto a = run_campaign(tasks, {}, RunCache(used), first.runner(), {});
+  PlanRule shy;
+  shy.overshoot = 1.1;
+  OracleRunner second{{c15()}}, alone{{c15()}};
+  const auto b = run_campaign(tasks, shy, RunCache(used), second.runner(), {});
+  run_campaign(tasks, shy, RunCache(fresh), alone.runner(), {});
+  ASSERT_TRUE(b[0].ok()) << b[0].message;
+  std::set<std::string> kept;
+  for (const auto& p : b[0].points)
+    if (p.cached) kept.insert(p.file);
+  for (const auto& p : a[0].points) EXPECT_TRUE(kept.count(p.file)) << p.file;
+  EXPECT_LT(second.runs.size(), alone.runs.size());
+  EXPECT_EQ(b[0].points.size(), a[0].points.size() + second.runs.size());
+}

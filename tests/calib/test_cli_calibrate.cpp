@@ -37,6 +37,10 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
   EXPECT_NE(quick.output.find("--quick never writes the shipped library"), std::string::npos) << quick.output;
   const auto dx = run_tsesim("calibrate --machine nano16 --elements C15 --element-dx-mm C15=abc -o " + tmp.path().string());
   EXPECT_EQ(dx.code, 2) << dx.output;
+  // The farthest point must lie beyond back-flow.
+  const auto shy = run_tsesim("calibrate --machine nano16 --elements C15 --overshoot 0.9 -o " + tmp.path().string());
+  EXPECT_EQ(shy.code, 2) << shy.output;
+  EXPECT_NE(shy.output.find("--overshoot"), std::string::npos) << shy.output;
 }
 
 TEST(CalibCli, LibraryCommandPrintsTheTableAndTheTrendChecks) {
