@@ -31,7 +31,8 @@ double worst_density_deviation(int packing_steps, int steps) {
 }
 
 TEST(ElementRun, PackedStartStaysNearRho0WhereALatticeStartRunsAway) {
-  // Measured (printed below): 0.126 from the lattice, 0.0038 from the packed start (c = 20 m/s, Δx = 0.385 mm).
+  // Measured (printed below): 0.249 from the lattice, 0.0060 from the packed start (c = 20 m/s, Δx = 0.385 mm,
+  // every lattice point in the fluid kept; with points within Δx/2 of a wall dropped they were 0.126 and 0.0038).
   const double lattice = worst_density_deviation(0, 300), packed = worst_density_deviation(1000, 300);
   std::printf("max |rho/rho0 - 1| over 300 steps: lattice start %.4f, packed start %.4f\n", lattice, packed);
   EXPECT_GT(lattice, 0.04);
