@@ -2,6 +2,7 @@
 // gives: operating points per element (calib/campaign_plan), runs cached and resumed (calib/run_cache), spread over
 // MPI ranks under mpirun, characteristic fits, left-handed twins by mirror symmetry, plots, and the library written
 // atomically once the 1-D model's loader accepts it.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -55,6 +56,8 @@ class CalibrateCommand : public Command {
                  "Particle mass rho0 V_free / N and sum m/rho held at V_free, so that the mean density stays rho0 (a run input)");
     sub.add_option("--repulsion-r0-over-dx", repulsion_r0_, "Range of the wall repulsion / dx")
         ->check(CLI::Range(0.0, 1.0));
+    sub.add_option("--density-diffusion", diffusion_, "Density diffusion delta of delta-SPH (Molteni & Colagrossi 2009; 0: plain continuity, as the thesis)" " (a run input)")
+        ->check(CLI::Range(0.0, 1.0));
     sub.add_option("--element-repulsion-r0-over-dx", element_r0_,
                    "Range of the wall repulsion / dx of one element, ID=R (repeatable), e.g. K60=0.125");
     sub.add_option("--max-density-deviation", max_density_deviation_,
@@ -67,6 +70,8 @@ class CalibrateCommand : public Command {
     points_opt_ = sub.add_option("--points", points_, "Operating points per element (at least 3 for a conveying "
                                                       "element, 2 for a flow-neutral one)")
                       ->check(CLI::Range(2, 20));
+    sub.add_option("--element-points", element_points_,
+                   "Operating points of one element, ID=N (repeatable), e.g. K60=2");
     sub.add_option("--overshoot", overshoot_, "Farthest operating point as a multiple of the back-flow dp* (a "
                                               "conveying element's plan aims beyond back-flow)")
         ->check(CLI::Range(1.01, 4.0));
@@ -105,6 +110,10 @@ class CalibrateCommand : public Command {
     const auto dx_of = per_element(element_dx_, "--element-dx-mm", "MM");
     const auto r0_of = per_element(element_r0_, "--element-repulsion-r0-over-dx", "R");
     const auto pbg_of = per_element(element_pbg_, "--element-pbg-Pa", "PA");
+    const auto points_of = per_element(element_points_, "--element-points", "N");
+    for (const auto& [id, n] : points_of)
+      if (n != std::floor(n) || n < 2 || n > 20)
+        throw InputError(fmt::format("--element-points {}={:g}: expected a whole number of points from 2 to 20", id, n));
     for (const auto& id : sel.simulate) {
       const std::string ref = machine_ + "/" + id;
       auto g = geometry::ElementGeometry::load(ref);
@@ -114,18 +123,20 @@ class CalibrateCommand : public Command {
       o.background_pressure = pbg_of.count(id) ? pbg_of.at(id) : pbg_;
       o.max_density_deviation = max_density_deviation_;
       o.hold_free_volume = hold_free_volume_;
+      o.density_diffusion_delta = diffusion_;
       o.dx = (dx_of.count(id) ? dx_of.at(id) : dx_mm_) * 1e-3;
       const auto& e = g.element();
       const bool neutral = calib::is_flow_neutral(
           e.type == geometry::ElementType::conveying ? calib::ElementKind::conveying : calib::ElementKind::kneading,
           e.stagger * 180.0 / std::numbers::pi, g.machine().flights);
       tasks.push_back({id, neutral, calib::estimated_conductance(g),
-                       o.density * g.machine().barrel_bore / (o.viscosity * o.speed_rps), mixing_});
+                       o.density * g.machine().barrel_bore / (o.viscosity * o.speed_rps), mixing_,
+                       points_of.count(id) ? static_cast<int>(points_of.at(id)) : 0});
       configs.push_back(read_json(config::resolve(ref, "elements")));
       setups.push_back({ref, std::move(g), o});
     }
     for (const auto& [option, of] : {std::pair{"--element-dx-mm", &dx_of}, {"--element-repulsion-r0-over-dx", &r0_of},
-                                     {"--element-pbg-Pa", &pbg_of}})
+                                     {"--element-pbg-Pa", &pbg_of}, {"--element-points", &points_of}})
       for (const auto& [id, unused] : *of)
         if (std::find(sel.simulate.begin(), sel.simulate.end(), id) == sel.simulate.end())
           throw InputError(fmt::format("{} {}: the element is not simulated in this campaign", option, id));
@@ -206,7 +217,7 @@ class CalibrateCommand : public Command {
     }
     folder.finish({{"machine", machine_}, {"elements", sel.library}, {"simulated", sel.simulate},
                    {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
-                   {"sound_speed_m_s", sound_speed_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"tol", tol_}, {"max_rev", max_rev_}, {"points", points_},
+                   {"sound_speed_m_s", sound_speed_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"tol", tol_}, {"max_rev", max_rev_}, {"points", points_}, {"element_points", element_points_},
                    {"overshoot", overshoot_}, {"mixing", mixing_}, {"quick", quick_}},
                   {{"library_written", write}, {"missing", missing}, {"failures", failures}});
     if (failures.empty() && missing.empty()) return 0;
@@ -272,10 +283,11 @@ class CalibrateCommand : public Command {
   }
 
   std::string machine_, cache_, output_, plots_;
-  std::vector<std::string> elements_, element_dx_, element_r0_, element_pbg_;
+  std::vector<std::string> elements_, element_dx_, element_r0_, element_pbg_, element_points_;
   // The defaults are the element run's own (thesis §3.3.3).
   double dx_mm_ = sph::ElementRunOptions{}.dx * 1e3, sound_speed_ = sph::ElementRunOptions{}.sound_speed;
   double repulsion_r0_ = sph::ElementRunOptions{}.repulsion_r0_over_dx;
+  double diffusion_ = sph::ElementRunOptions{}.density_diffusion_delta;
   double pbg_ = sph::ElementRunOptions{}.background_pressure;
   double max_density_deviation_ = sph::ElementRunOptions{}.max_density_deviation;
   bool hold_free_volume_ = false;

@@ -27,15 +27,25 @@ class ValidateCommand : public Command {
         ->check(CLI::PositiveNumber);
     sub.add_option("--repulsion-r0-over-dx", opt_.repulsion_r0_over_dx, "Range of the wall repulsion [dx]")
         ->check(CLI::Range(0.0, 1.0));
+    sub.add_option("--density-diffusion", opt_.density_diffusion_delta, "Density diffusion delta of delta-SPH (Molteni & Colagrossi 2009; 0: plain continuity, as the thesis)")
+        ->check(CLI::Range(0.0, 1.0));
     sub.add_option("--sound-speed-m-s", opt_.sound_speed, "Artificial speed of sound c [m/s]")
         ->check(CLI::PositiveNumber);
     sub.add_option("--dt-factor", opt_.dt_factor, "Time step as a fraction of the smallest limit of Eqs. 3.23-3.25 [-]")
         ->check(CLI::Range(1e-3, 1.0));
-    sub.add_flag("--packed-lattice-start", opt_.packed_lattice_start,
-                 "Start the annulus cases as the element scenes do (lattice, packed) instead of on rings");
+    auto* packed = sub.add_flag("--packed-lattice-start", opt_.packed_lattice_start,
+                                "Start the annulus cases as the element scenes do (lattice, packed) instead of on rings");
     sub.add_option("--lattice-min-wall-distance-over-dx", opt_.lattice_min_wall_distance_over_dx,
                    "With --packed-lattice-start: drop lattice points closer than this to a wall [dx] (0.5: the element scenes' old start)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(CLI::Range(0.0, 1.0))
+        ->needs(packed);
+    sub.add_option("--pbg-over-rho-c2", opt_.background_pressure_over_rho_c2,
+                   "With --packed-lattice-start: background pressure / (rho c^2) [-] (0.0035: 1400 Pa in an element scene, 0.0125: 5000 Pa)")
+        ->check(CLI::Range(0.0, 0.1))
+        ->needs(packed);
+    sub.add_flag("--hold-free-volume", opt_.hold_volume,
+                 "With --packed-lattice-start: particle mass rho0 V / N and sum m/rho held at V, as the element option")
+        ->needs(packed);
     sub.add_option("--kernel", kernel_, "SPH kernel [-]")->check(CLI::IsMember({"cubic_spline", "wendland_c2"}));
   }
 

@@ -178,7 +178,9 @@ std::vector<ElementCampaign> run_campaign(std::span<const ElementTask> tasks, co
     std::vector<Request> batch;
     for (std::size_t t = 0; t < tasks.size(); ++t) {
       if (!open[t]) continue;
-      const PlanStep step = plan_next(plan_points(out[t]), tasks[t].neutral, tasks[t].conductance, rule);
+      PlanRule own = rule;
+      if (tasks[t].points > 0) own.points = tasks[t].points;
+      const PlanStep step = plan_next(plan_points(out[t]), tasks[t].neutral, tasks[t].conductance, own);
       out[t].plan_note = step.note;
       if (step.dp_star.empty()) {
         open[t] = false;

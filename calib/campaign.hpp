@@ -32,6 +32,7 @@ struct ElementTask {
   double conductance = 0.0;     // the plan's first slope estimate, estimated_conductance()
   double dp_star_per_fz = 0.0;  // Δp* of f_z = 1 m/s2: ρ D/(η n) [s2/m]
   bool run_mixing = false;      // run the mixing point when it is not cached (it is always looked up)
+  int points = 0;               // operating points of this element; 0: the rule's
 };
 
 enum class Failure { none, input, unstable, internal };

@@ -28,6 +28,7 @@ nlohmann::json element_run_inputs(const std::string& element, const ElementScene
           {"mixing", c.mixing}};
   // Only when set, so that the runs cached before the option keep their keys.
   if (o.hold_free_volume) inputs["hold_free_volume"] = true;
+  if (o.density_diffusion_delta > 0.0) inputs["density_diffusion_delta"] = o.density_diffusion_delta;
   return inputs;
 }
 

@@ -64,6 +64,7 @@ ElementScene make_element_scene(const geometry::ElementGeometry& g, const Elemen
   s.numerics.dt_factor = o.dt_factor;
   s.numerics.fixed_dt = o.fixed_dt;
   s.numerics.repulsion_r0_over_dx = o.repulsion_r0_over_dx;
+  s.numerics.density_diffusion_delta = o.density_diffusion_delta;
   s.guard.max_density_deviation = o.max_density_deviation;
   s.body_force = {0.0, 0.0, -o.fz};
   if (ratio > 0.0) {
@@ -95,13 +96,7 @@ ElementScene make_element_scene(const geometry::ElementGeometry& g, const Elemen
     s.particles = pack_particles(std::move(still), {o.packing_steps, o.packing_pressure, 0.95});
   }
   if (o.hold_free_volume) {
-    const double lattice_volume = static_cast<double>(s.particles.size()) * std::pow(sc.dx, 3);
-    const double start_density = o.density * d.free_area * L / lattice_volume;
-    s.particle_mass = start_density * std::pow(sc.dx, 3);
-    s.particles.rho.assign(s.particles.size(), start_density);
-    s.particles.rhot.assign(s.particles.size(), start_density);
-    s.fluid_volume = d.free_area * L;
-    sc.initial_density_ratio = start_density / o.density;
+    sc.initial_density_ratio = hold_lattice_volume(s, d.free_area * L);
     s.guard.max_density_deviation += std::abs(sc.initial_density_ratio - 1.0);
   }
   return sc;

@@ -40,6 +40,8 @@ struct ElementRunOptions {
   // (README, element runs). The exact torque and throughput from
   // the packed start move by 0.5 % (2.6 -> 3.1 % and 1.4 -> 1.9 %), C15's V* by -2 %, its P* not at all.
   double repulsion_r0_over_dx = 0.125;
+  // Numerics::density_diffusion_delta (delta-SPH); 0: the thesis' plain continuity.
+  double density_diffusion_delta = 0.0;
   // The guard's limit on max |ρ/ρ0 − 1| over all particles (GuardLimits). Not a run input: a run that finishes is the
   // same whatever its guard.
   double max_density_deviation = GuardLimits{}.max_density_deviation;

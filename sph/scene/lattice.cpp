@@ -72,4 +72,15 @@ FluidPredicate fluid_side_of(const geometry::WallSet& walls, double min_distance
   };
 }
 
+double hold_lattice_volume(Setup& s, double volume) {
+  const std::size_t n = s.particles.size();
+  const double cube = std::pow(s.numerics.dx, 3);
+  const double start_density = s.fluid.density * volume / (static_cast<double>(n) * cube);
+  s.particle_mass = start_density * cube;
+  s.particles.rho.assign(n, start_density);
+  s.particles.rhot.assign(n, start_density);
+  s.fluid_volume = volume;
+  return start_density / s.fluid.density;
+}
+
 }  // namespace tsesim::sph

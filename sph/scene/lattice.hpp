@@ -6,6 +6,7 @@
 #include "sph/geometry/wall.hpp"
 #include "sph/solver/box.hpp"
 #include "sph/solver/particles.hpp"
+#include "sph/solver/simulation.hpp"
 
 namespace tsesim::sph {
 
@@ -22,6 +23,12 @@ Particles fill_rings(double r1, double r2, double z0, double length, double dx);
 
 // Tracer labels 0 .. slabs-1 by equal slabs of the box along `axis` (0 x, 1 y, 2 z), for mixing studies.
 void label_slabs(Particles& p, const Box& box, int axis, int slabs);
+
+// A lattice fills a domain of volume V only on average: N dx³ is 0.969 to 0.984 of V for kneading blocks at
+// 0.4-0.36 mm. Gives the setup's particles the mass ρ0 V / N, starts each at the density of its lattice cube
+// (m / dx³) and asks the simulation to hold Σ m/ρ at V (Setup::fluid_volume), so that the mean density stays ρ0
+// once the fluid has spread into every corner. Returns the start density over ρ0.
+double hold_lattice_volume(Setup& s, double volume);
 
 // The fluid is where every wall's signed distance at t = 0 is at least `min_distance`.
 FluidPredicate fluid_side_of(const geometry::WallSet& walls, double min_distance = 0.0);

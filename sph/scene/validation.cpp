@@ -38,6 +38,7 @@ Setup base_setup(const ValidationOptions& opt) {
   s.numerics.kernel = opt.kernel;
   s.numerics.wall_beta_max = opt.wall_beta_max;
   s.numerics.repulsion_r0_over_dx = opt.repulsion_r0_over_dx;
+  s.numerics.density_diffusion_delta = opt.density_diffusion_delta;
   s.numerics.dt_factor = opt.dt_factor;
   return s;
 }
@@ -171,11 +172,12 @@ Setup annulus_setup(const ValidationOptions& opt, double R1, double R2, double o
   s.particles = fill_lattice(s.box, kDx, fluid_side_of(s.walls, opt.lattice_min_wall_distance_over_dx * kDx));
   // With p_bg as in the element scenes (Table 3.2's 1400 Pa against ρc² = 4e5 Pa): packed particles sit closer to
   // the walls than rings, and without a background pressure a slight expansion pulls them into the wall.
-  s.fluid.background_pressure = 0.0035 * kRho * opt.sound_speed * opt.sound_speed;
+  s.fluid.background_pressure = opt.background_pressure_over_rho_c2 * kRho * opt.sound_speed * opt.sound_speed;
   Setup still = s;
   still.walls = walls(0.0);
   // The element scenes pack at 2000 Pa with ρc² = 4e5 Pa; the same ratio keeps the packing as gentle here.
   s.particles = pack_particles(std::move(still), {1000, 0.005 * kRho * opt.sound_speed * opt.sound_speed, 0.95});
+  if (opt.hold_volume) hold_lattice_volume(s, kPi * (R2 * R2 - R1 * R1) * L);
   return s;
 }
 

@@ -15,6 +15,7 @@ struct ValidationOptions {
   KernelKind kernel = KernelKind::cubic_spline;
   double wall_beta_max = 5.0;     // Numerics::wall_beta_max
   double repulsion_r0_over_dx = Numerics{}.repulsion_r0_over_dx;
+  double density_diffusion_delta = 0.0;  // Numerics::density_diffusion_delta
   // Knobs of the runtime-against-error benchmarks (bench/run_benchmarks); the defaults are the validated set-up.
   double sound_speed = 1.0;       // [m/s]; 1 m/s keeps Mach at 0.01 for the 1 cm/s reference velocity
   double dt_factor = 1.0;         // Numerics::dt_factor: fraction of the smallest step limit, at most 1
@@ -24,6 +25,11 @@ struct ValidationOptions {
   bool packed_lattice_start = false;
   // Lattice points closer than this to a wall are dropped (/ Δx); the element scenes keep them all (0).
   double lattice_min_wall_distance_over_dx = 0.0;
+  // With the packed start: p_bg / (ρ c²); 0.0035 is Table 3.2's 1400 Pa against the element scenes' ρc² = 4e5 Pa,
+  // 0.0125 their 5000 Pa.
+  double background_pressure_over_rho_c2 = 0.0035;
+  // With the packed start: the particles carry the annulus' volume and Σ m/ρ is held at it (hold_lattice_volume).
+  bool hold_volume = false;
 };
 
 struct ValidationResult {

@@ -50,12 +50,13 @@ class Reader {
 };
 }  // namespace
 
-std::array<double, 11> Simulation::fingerprint() const {
+std::array<double, 12> Simulation::fingerprint() const {
   // Settings that change the trajectory; a checkpoint is only valid for the same ones.
   return {s_.numerics.dx,          s_.fluid.sound_speed,   s_.fluid.viscosity,
           s_.fluid.density,        s_.fluid.background_pressure, dt_,
           s_.body_force.x(),       s_.body_force.y(),      s_.body_force.z(),
-          static_cast<double>(s_.walls.size()), static_cast<double>(s_.numerics.kernel)};
+          static_cast<double>(s_.walls.size()), static_cast<double>(s_.numerics.kernel),
+          s_.numerics.density_diffusion_delta};
 }
 
 void Simulation::save_checkpoint(const std::filesystem::path& path) const {

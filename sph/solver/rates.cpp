@@ -15,10 +15,16 @@ namespace tsesim::sph {
 
 
 void Simulation::evaluate_rates() {
-  with_kernel(s_.numerics.kernel, [this](auto k) { evaluate_rates_with<decltype(k)>(); });
+  const bool diffuse = s_.numerics.density_diffusion_delta > 0.0;
+  with_kernel(s_.numerics.kernel, [this, diffuse](auto k) {
+    if (diffuse)
+      evaluate_rates_with<decltype(k), true>();
+    else
+      evaluate_rates_with<decltype(k), false>();
+  });
 }
 
-template <class K>
+template <class K, bool Diffuse>
 void Simulation::evaluate_rates_with() {
   auto& p = p_;
   const long n = static_cast<long>(p.size());
@@ -43,6 +49,9 @@ void Simulation::evaluate_rates_with() {
   const double fscale = K::sigma / (h * h * h * h * h);
   const double eta2 = 2.0 * fl.viscosity, m_eta2 = mass_ * eta2;
   const double inv_w_dx = 1.0 / K::w(1.0 / nm.h_over_dx);
+  // Brookshaw's Laplacian 2 sum V_j (rho_i - rho_j) F_ij (F = W'/r) times delta h c; at a wall the missing
+  // neighbours make it a zero-flux boundary, which a fully filled domain with rigid walls is.
+  const double diff_scale = 2.0 * nm.density_diffusion_delta * h_ * fl.sound_speed * mass_;
   const double eps_neg = nm.ap_eps_negative, eps_pos = nm.ap_eps_positive;
   const int ap_n = nm.ap_exponent;
   const double gx = s_.body_force.x(), gy = s_.body_force.y(), gz = s_.body_force.z();
@@ -75,7 +84,7 @@ void Simulation::evaluate_rates_with() {
         const double rhoi = p.rhot[i], pi = p.p[i], inv_rhoi = inv_rho[i];
         const double pri = pr[i];
         const double ri = pri < 0.0 ? eps_neg * -pri : 0.0;
-        double drho = 0, ax = 0, ay = 0, az = 0;
+        double drho = 0, diff = 0, ax = 0, ay = 0, az = 0;
         long count = 0;
         for (int k = 0; k < nn; ++k) {
           const double ox = xi - nb[k].sx, oy = yi - nb[k].sy, oz = zi - nb[k].sz;
@@ -91,6 +100,7 @@ void Simulation::evaluate_rates_with() {
             const double F = fscale * fq;
             const double dvx = vxi - p.vtx[j], dvy = vyi - p.vty[j], dvz = vzi - p.vtz[j];
             drho += m * (dvx * dx + dvy * dy + dvz * dz) * F;
+            if constexpr (Diffuse) diff += (rhoi - p.rhot[j]) * inv_rho[j] * F;
             const double prj = pr[j];
             // Artificial pressure (Monaghan 2000): R (W(r)/W(dx))^n against particle clumping.
             double R;
@@ -122,7 +132,8 @@ void Simulation::evaluate_rates_with() {
           // a root split into two pieces at a disc joint does not push twice.
           geometry::WallPiece::Nearest pn[geometry::kMaxWallPieces];
           int near = 0;
-          for (int k = 0; k < npc; ++k) {
+          pn[0] = pc[0].nearest();
+          for (int k = 1; k < npc; ++k) {
             pn[k] = pc[k].nearest();
             if (pn[k].distance < pn[near].distance) near = k;
           }
@@ -172,6 +183,7 @@ void Simulation::evaluate_rates_with() {
             acc[3] += lever.cross(f).dot(axis_dir[w]);
           }
         }
+        if constexpr (Diffuse) drho += diff_scale * diff;
         p.drho[i] = drho;
         p.ax[i] = ax + gx;
         p.ay[i] = ay + gy;

@@ -28,6 +28,10 @@ struct Numerics {
   double wall_beta_max = 5.0;
   // Repulsion acts below r0 = this * dx from a wall.
   double repulsion_r0_over_dx = 0.25;
+  // delta of the density diffusion of Molteni & Colagrossi (2009), delta-SPH: continuity gains
+  // delta h c * Laplacian(rho), which damps the acoustic noise of weak compressibility (a density wave of wave
+  // number k decays at delta h c k^2) and leaves a uniform density alone. 0: the thesis' plain continuity (Eq. 3.9).
+  double density_diffusion_delta = 0.0;
 };
 
 struct GuardLimits {

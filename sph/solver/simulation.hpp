@@ -95,11 +95,11 @@ class Simulation {
 
  private:
   void evaluate_rates();
-  template <class K>
+  template <class K, bool Diffuse>
   void evaluate_rates_with();
   void check_stability();
   void hold_volume();
-  std::array<double, 11> fingerprint() const;
+  std::array<double, 12> fingerprint() const;
 
   Setup s_;
   Particles& p_;

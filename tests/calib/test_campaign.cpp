@@ -55,6 +55,19 @@ TEST(CalibCampaign, RunsEveryPlanAndCachesEachRun) {
   EXPECT_EQ(files_in(tmp.path()), 10u);
 }
 
+TEST(CalibCampaign, AnElementsOwnPointCountOverridesTheRule) {
+  TempDir tmp;
+  OracleRunner r{{c15(), k60()}};
+  auto tasks = tasks_of(r.oracles);
+  tasks[1].points = 2;  // K60, flow-neutral: the origin and one more
+  PlanRule rule;
+  rule.points = 3;
+  const auto out = run_campaign(tasks, rule, RunCache(tmp.path()), r.runner(), {});
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].points.size(), 3u);
+  EXPECT_EQ(out[1].points.size(), 2u);
+}
+
 TEST(CalibCampaign, ASecondCampaignOverTheSameCacheRunsNothing) {
   TempDir tmp;
   OracleRunner first{{c15(), k60()}};

@@ -46,6 +46,12 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
   EXPECT_EQ(pbg.code, 2) << pbg.output;
   EXPECT_NE(pbg.output.find("--element-pbg-Pa \"C15=-3\": expected ID=PA with a positive PA"), std::string::npos)
       << pbg.output;
+  const auto points = run_tsesim("calibrate --machine nano16 --elements C15 --element-points C15=2.5 -o " +
+                                 tmp.path().string());
+  EXPECT_EQ(points.code, 2) << points.output;
+  EXPECT_NE(points.output.find("--element-points C15=2.5: expected a whole number of points from 2 to 20"),
+            std::string::npos)
+      << points.output;
   // The farthest point must lie beyond back-flow.
   const auto shy = run_tsesim("calibrate --machine nano16 --elements C15 --overshoot 0.9 -o " + tmp.path().string());
   EXPECT_EQ(shy.code, 2) << shy.output;

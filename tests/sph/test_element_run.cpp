@@ -77,6 +77,20 @@ TEST(ElementRun, TheWallRepulsionRangeReachesTheSolverAndTheRunInputs) {
   EXPECT_NE(in, element_run_inputs("wide/C15", longer, o, c));
 }
 
+TEST(ElementRun, DensityDiffusionReachesTheSolverAndIsARunInputOnlyWhenOn) {
+  const auto g = element_in_tree("tests/sph/data/wide_C15.json");
+  auto o = coarse(0.4e-3, 0);
+  const ElementRunControl c;
+  const auto plain = make_element_scene(g, o);
+  EXPECT_EQ(plain.setup.numerics.density_diffusion_delta, 0.0);
+  // Off, the cache key of the runs made before the option stays the same.
+  EXPECT_EQ(element_run_inputs("wide/C15", plain, o, c).count("density_diffusion_delta"), 0u);
+  o.density_diffusion_delta = 0.1;
+  const auto diffused = make_element_scene(g, o);
+  EXPECT_EQ(diffused.setup.numerics.density_diffusion_delta, 0.1);
+  EXPECT_EQ(element_run_inputs("wide/C15", diffused, o, c).at("density_diffusion_delta").get<double>(), 0.1);
+}
+
 TEST(ElementRun, HoldingTheFreeVolumeGivesTheParticlesItsMassAndKeepsIt) {
   // The plain lattice holds fewer points than V_free / Δx³ (its cubes stop short of curved walls); with the option
   // the particles carry ρ0 V_free in all, start at the density of their lattice cubes, and Σ m/ρ stays V_free.

@@ -43,6 +43,20 @@ TEST(ValidationOptions, ElementStartGivesTheTaylorCouetteTorqueToFirstOrder) {
   EXPECT_LT(torque.rel_error, 0.08) << torque.measured << " against " << torque.exact;
 }
 
+// The element library's settings (p_bg 5000 Pa against ρc² = 4e5 Pa, the held volume, δ-SPH at 0.1) on the same
+// start. Measured 5.6 % low at 8 across and 2.0 % at 16 (README, "Where the element runs stand").
+TEST(ValidationOptions, LibrarySettingsGiveTheTaylorCouetteTorqueToFirstOrder) {
+  ValidationOptions opt;
+  opt.resolution = 8;
+  opt.dt_factor = 0.25;
+  opt.packed_lattice_start = true;
+  opt.background_pressure_over_rho_c2 = 0.0125;
+  opt.hold_volume = true;
+  opt.density_diffusion_delta = 0.1;
+  const auto torque = run_validation("taylor_couette", opt).at(0);
+  EXPECT_LT(torque.rel_error, 0.08) << torque.measured << " against " << torque.exact;
+}
+
 TEST(ValidationOptions, CommandRejectsATimeStepBeyondTheLimits) {
   const auto r = testing::run_tsesim("validate poiseuille --resolution 8 --dt-factor 1.5");
   EXPECT_EQ(r.code, 2) << r.output;
