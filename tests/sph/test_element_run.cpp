@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "common/errors.hpp"
 #include "sph/scene/element_report.hpp"
@@ -62,33 +63,35 @@ TEST(ElementRun, NoStartParticleLiesOnAKneadingDiscFace) {
   EXPECT_EQ(on_or_inside, 0);
 }
 
+// The scene of the wide C15 with these options and its run inputs (the cache key).
+std::pair<ElementScene, nlohmann::json> wide_c15_run(const ElementRunOptions& o) {
+  auto scene = make_element_scene(element_in_tree("tests/sph/data/wide_C15.json"), o);
+  auto inputs = element_run_inputs("wide/C15", scene, o, ElementRunControl{});
+  return {std::move(scene), std::move(inputs)};
+}
+
 TEST(ElementRun, TheWallRepulsionRangeReachesTheSolverAndTheRunInputs) {
   // The range is a run input: two runs that differ only in it must not share a cache entry.
-  const auto g = element_in_tree("tests/sph/data/wide_C15.json");
   auto o = coarse(0.4e-3, 0);
-  const ElementRunControl c;
-  const auto standard = make_element_scene(g, o);
+  const auto [standard, in] = wide_c15_run(o);
   EXPECT_EQ(standard.setup.numerics.repulsion_r0_over_dx, 0.125);
-  const auto in = element_run_inputs("wide/C15", standard, o, c);
   EXPECT_EQ(in.at("repulsion_r0_over_dx").get<double>(), 0.125);
   o.repulsion_r0_over_dx = 0.25;
-  const auto longer = make_element_scene(g, o);
+  const auto [longer, longer_in] = wide_c15_run(o);
   EXPECT_EQ(longer.setup.numerics.repulsion_r0_over_dx, 0.25);
-  EXPECT_NE(in, element_run_inputs("wide/C15", longer, o, c));
+  EXPECT_NE(in, longer_in);
 }
 
 TEST(ElementRun, DensityDiffusionReachesTheSolverAndIsARunInputOnlyWhenOn) {
-  const auto g = element_in_tree("tests/sph/data/wide_C15.json");
   auto o = coarse(0.4e-3, 0);
-  const ElementRunControl c;
-  const auto plain = make_element_scene(g, o);
+  const auto [plain, plain_in] = wide_c15_run(o);
   EXPECT_EQ(plain.setup.numerics.density_diffusion_delta, 0.0);
   // Off, the cache key of the runs made before the option stays the same.
-  EXPECT_EQ(element_run_inputs("wide/C15", plain, o, c).count("density_diffusion_delta"), 0u);
+  EXPECT_EQ(plain_in.count("density_diffusion_delta"), 0u);
   o.density_diffusion_delta = 0.1;
-  const auto diffused = make_element_scene(g, o);
+  const auto [diffused, diffused_in] = wide_c15_run(o);
   EXPECT_EQ(diffused.setup.numerics.density_diffusion_delta, 0.1);
-  EXPECT_EQ(element_run_inputs("wide/C15", diffused, o, c).at("density_diffusion_delta").get<double>(), 0.1);
+  EXPECT_EQ(diffused_in.at("density_diffusion_delta").get<double>(), 0.1);
 }
 
 TEST(ElementRun, HoldingTheFreeVolumeGivesTheParticlesItsMassAndKeepsIt) {
