@@ -65,6 +65,8 @@ class CalibrateCommand : public Command {
         ->check(CLI::Range(0.01, 1.0));
     tol_opt_ = sub.add_option("--tol", tol_, "Stop a run when stderr/|mean| of V* and P* is below this")
                    ->check(CLI::PositiveNumber);
+    sub.add_option("--tol-abs-vstar", tol_abs_vstar_, "Or when stderr(V*) is below this (for V* near 0)")
+        ->check(CLI::NonNegativeNumber);
     rev_opt_ = sub.add_option("--max-rev", max_rev_, "Revolutions at most per characteristic run")
                    ->check(CLI::PositiveNumber);
     points_opt_ = sub.add_option("--points", points_, "Operating points per element (at least 3 for a conveying "
@@ -77,6 +79,12 @@ class CalibrateCommand : public Command {
         ->check(CLI::Range(1.01, 4.0));
     sub.add_flag("--mixing", mixing_, "Run each element's mixing run (tracers) unless cached; without it the k values "
                                       "of cached mixing runs are kept");
+    mixing_rev_opt_ = sub.add_option("--mixing-rev", mixing_rev_, "Revolutions of a mixing run after its tracers are set")
+                          ->check(CLI::PositiveNumber);
+    sub.add_option("--tracer-start-rev", tracer_start_rev_,
+                   "Revolutions of a mixing run before its tracers are set (later, up to twice this, while the flow "
+                   "has not converged)")
+        ->check(CLI::NonNegativeNumber);
     sub.add_flag("--quick", quick_, "Coarse and loose, for trying things: dx 0.3 mm, tol 0.1, 0.5 rev, 3 points, "
                                     "1 mixing rev; writes under out/, never the shipped library");
     sub.add_flag("--partial", partial_, "Write the library even when some elements failed, listing them");
@@ -146,8 +154,10 @@ class CalibrateCommand : public Command {
                    sel.simulate.size(), fmt::join(sel.simulate, ", "), mpi_size(), cache_dir.string());
     sph::ElementRunControl control;
     control.tolerance.relative = tol_;
+    control.tolerance.absolute = tol_abs_vstar_;
     control.max_revolutions = max_rev_;
     control.mixing_revolutions = mixing_rev_;
+    control.tracer_start_revolutions = tracer_start_rev_;
     calib::ElementPointRunner runner(setups, control);
     calib::RankLayout ranks{mpi_rank(), mpi_size(), allgather_strings};
     calib::PlanRule rule;
@@ -217,8 +227,9 @@ class CalibrateCommand : public Command {
     }
     folder.finish({{"machine", machine_}, {"elements", sel.library}, {"simulated", sel.simulate},
                    {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
-                   {"sound_speed_m_s", sound_speed_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"tol", tol_}, {"max_rev", max_rev_}, {"points", points_}, {"element_points", element_points_},
-                   {"overshoot", overshoot_}, {"mixing", mixing_}, {"quick", quick_}},
+                   {"sound_speed_m_s", sound_speed_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"points", points_}, {"element_points", element_points_},
+                   {"overshoot", overshoot_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_},
+                   {"tracer_start_rev", tracer_start_rev_}, {"quick", quick_}},
                   {{"library_written", write}, {"missing", missing}, {"failures", failures}});
     if (failures.empty() && missing.empty()) return 0;
     const std::string what =
@@ -248,7 +259,7 @@ class CalibrateCommand : public Command {
     if (!tol_opt_->count()) tol_ = 0.1;
     if (!rev_opt_->count()) max_rev_ = 0.5;
     if (!points_opt_->count()) points_ = 3;
-    mixing_rev_ = 1.0;
+    if (!mixing_rev_opt_->count()) mixing_rev_ = 1.0;
   }
 
   // ID=VALUE pairs of a repeatable per-element option, VALUE positive.
@@ -292,11 +303,14 @@ class CalibrateCommand : public Command {
   double max_density_deviation_ = sph::ElementRunOptions{}.max_density_deviation;
   bool hold_free_volume_ = false;
   double tol_ = sph::ElementRunControl{}.tolerance.relative, max_rev_ = sph::ElementRunControl{}.max_revolutions;
+  double tol_abs_vstar_ = sph::ElementRunControl{}.tolerance.absolute;
   double mixing_rev_ = sph::ElementRunControl{}.mixing_revolutions;
+  double tracer_start_rev_ = sph::ElementRunControl{}.tracer_start_revolutions;
   int points_ = 4;
   double overshoot_ = calib::PlanRule{}.overshoot;
   bool mixing_ = false, quick_ = false, partial_ = false, check_mirror_ = false;
-  CLI::Option *dx_opt_ = nullptr, *tol_opt_ = nullptr, *rev_opt_ = nullptr, *points_opt_ = nullptr;
+  CLI::Option *dx_opt_ = nullptr, *tol_opt_ = nullptr, *rev_opt_ = nullptr, *points_opt_ = nullptr,
+              *mixing_rev_opt_ = nullptr;
 };
 
 }  // namespace

@@ -25,7 +25,9 @@ nlohmann::json element_run_inputs(const std::string& element, const ElementScene
           {"kernel", kernel_name(o.kernel)},
           {"wall_table_spacing_over_dx", o.wall_table_spacing_over_dx},
           {"repulsion_r0_over_dx", o.repulsion_r0_over_dx},
-          {"mixing", c.mixing}};
+          {"mixing", c.mixing},
+          // P* from the wall traction of p − p_bg (Simulation::wall_torque); runs before it took p whole.
+          {"wall_traction", "pressure_above_background"}};
   // Only when set, so that the runs cached before the option keep their keys.
   if (o.hold_free_volume) inputs["hold_free_volume"] = true;
   if (o.density_diffusion_delta > 0.0) inputs["density_diffusion_delta"] = o.density_diffusion_delta;
@@ -54,6 +56,8 @@ nlohmann::json element_run_summary(const std::string& element, const ElementScen
   summary["A_free_mm2"] = scene.free_area * 1e6;
   summary["particle_steps_per_s"] = r.particle_steps_per_s;
   summary["pair_interactions_per_s"] = r.pairs_per_s;
+  summary["P_star_viscous"] = r.p_viscous_mean;
+  summary["P_star_background_left_out"] = r.p_background_mean;
   if (c.mixing) {
     nlohmann::json mix;
     mix["tracer_time_s"] = r.mixing.tracer_time;

@@ -11,6 +11,7 @@
 #include "sph/diagnostics/dimensionless.hpp"
 #include "sph/diagnostics/fast_particles.hpp"
 #include "sph/diagnostics/pressure_census.hpp"
+#include "sph/diagnostics/wall_proximity.hpp"
 #include "sph/diagnostics/tracers.hpp"
 
 namespace tsesim::sph {
@@ -18,11 +19,16 @@ namespace tsesim::sph {
 namespace {
 
 // Power into the fluid: the wall takes torque T_k about its axis from the fluid, so it gives −T_k ω_k.
-double screw_power(const Simulation& sim) {
+template <class Torque>
+double screw_power(const Simulation& sim, Torque torque) {
   double p = 0.0;
   const auto& walls = sim.setup().walls;
-  for (std::size_t k = 0; k < walls.size(); ++k) p -= sim.wall_torque(k) * walls[k]->angular_speed();
+  for (std::size_t k = 0; k < walls.size(); ++k) p -= torque(k) * walls[k]->angular_speed();
   return p;
+}
+
+double screw_power(const Simulation& sim) {
+  return screw_power(sim, [&](std::size_t k) { return sim.wall_torque(k); });
 }
 
 // Tracer labels as one code per particle: 2 × axial + cross, the quarter label, from which axial (code / 2) and
@@ -127,6 +133,12 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
     observer(sim);
     observer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - o0).count();
   };
+  // The particle count that a layer of half a spacing at the walls holds when it is as full as the bulk.
+  const double half_layer_particles =
+      spdlog::should_log(spdlog::level::debug)
+          ? diag::near_wall_volume(sim.setup().walls, sim.setup().box, 0.0, 0.5 * scene.dx, 400000) *
+                static_cast<double>(sim.particles().size()) / (scene.free_area * scene.cell_length)
+          : 0.0;
   observe();
   while (sim.time() < t_end) {
     sim.step();
@@ -137,18 +149,28 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
       r.t.push_back(t);
       r.v_star.push_back(diag::throughput_star(scene.free_area * sim.mean_velocity().z(), scales));
       r.p_star.push_back(diag::power_star(screw_power(sim), scales));
+      r.p_star_viscous.push_back(diag::power_star(
+          screw_power(sim, [&](std::size_t k) { return sim.wall_torque_parts(k).viscous; }), scales));
+      r.p_star_background.push_back(diag::power_star(
+          screw_power(sim, [&](std::size_t k) { return sim.wall_torque_parts(k).background; }), scales));
       density_deviation.push_back(sim.max_density_deviation());
       if (spdlog::should_log(spdlog::level::debug)) {
         // Particles faster than twice the tip speed show the near-wall noise long before the density does.
         const double tip = std::numbers::pi * m.barrel_bore * o.speed_rps;
         const auto fast = diag::fast_particle_census(sim.particles(), sim.setup().walls, t, 2.0 * tip);
         const auto pressure = diag::pressure_census(sim.particles());
-        spdlog::debug("t = {:.5g} s (step {}): V* = {:.5g}, P* = {:.5g}, max |rho/rho0 - 1| = {:.4f}, max |v| = {:.3g} "
-                      "tip speeds; {} particles above 2, at {:.2f} dx from a wall, |v_n| {:.3g} |v_t| {:.3g} tip speeds; "
-                      "median p {:.0f} Pa, {} particles at p < 0",
-                      t, sim.steps(), r.v_star.back(), r.p_star.back(), density_deviation.back(), fast.max_speed / tip,
-                      fast.count, fast.mean_wall_distance / scene.dx, fast.mean_normal_speed / tip,
+        const auto near = diag::wall_proximity_census(sim.particles(), sim.setup().walls, t, sim.h(), scene.dx);
+        spdlog::debug("t = {:.5g} s (step {}): V* = {:.5g}, P* = {:.5g} (viscous {:.5g}; left out, p_bg's {:.4g}), "
+                      "max |rho/rho0 - 1| = {:.4f}, max |v| = {:.3g} tip speeds; {} particles above 2, at {:.2f} dx "
+                      "from a wall, |v_n| {:.3g} |v_t| {:.3g} tip speeds; median p {:.0f} Pa, {} particles at p < 0",
+                      t, sim.steps(), r.v_star.back(), r.p_star.back(), r.p_star_viscous.back(),
+                      r.p_star_background.back(), density_deviation.back(), fast.max_speed / tip, fast.count,
+                      fast.mean_wall_distance / scene.dx, fast.mean_normal_speed / tip,
                       fast.mean_tangential_speed / tip, pressure.median, pressure.negative);
+        spdlog::debug("  near the walls: {} particles within h of two (clearance {:.2f} dx); {} and {} within dx/4 "
+                      "and dx/2 of one, {:.3f} of a layer as full as the bulk",
+                      near.in_clearances, near.mean_clearance / scene.dx, near.within_quarter_spacing,
+                      near.within_half_spacing, static_cast<double>(near.within_half_spacing) / half_layer_particles);
       }
     }
     if (!flow_converged && t >= next_check) {
@@ -191,6 +213,10 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   diag::Tolerance pt = c.tolerance;
   pt.absolute = 0.0;
   r.p = diag::analyse_series(r.t, r.p_star, window, pt);
+  if (r.p.average.periods > 0) {
+    r.p_viscous_mean = diag::average_whole_periods(r.t, r.p_star_viscous, r.p.startup.time, window).mean;
+    r.p_background_mean = diag::average_whole_periods(r.t, r.p_star_background, r.p.startup.time, window).mean;
+  }
   if (c.mixing) {
     r.mixing.snapshots = snapshots.snapshots();
     for (int k = 0; k < 3 && r.mixing.N.size() >= 3; ++k) {

@@ -64,6 +64,10 @@ RunClock run_clock(const geometry::ElementGeometry& g, const ElementRunOptions& 
 struct ElementRunResult {
   std::vector<double> t, v_star, p_star;
   diag::SeriesAnalysis v, p;
+  // Parts of P* (Simulation::TorqueParts) over P*'s averaging window: the viscous traction's, and the uniform
+  // p_bg's that the wall quadrature gives and P* leaves out.
+  std::vector<double> p_star_viscous, p_star_background;
+  double p_viscous_mean = 0.0, p_background_mean = 0.0;
   double dp_star = 0.0;
   long steps = 0;
   double revolutions = 0.0, wall_seconds = 0.0;

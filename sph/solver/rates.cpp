@@ -57,6 +57,7 @@ void Simulation::evaluate_rates_with() {
   const double gx = s_.body_force.x(), gy = s_.body_force.y(), gz = s_.body_force.z();
   const std::size_t nwall = s_.walls.size();
   const double r0 = nm.repulsion_r0_over_dx * nm.dx;
+  const double p_bg = fl.background_pressure;
   const double rep_scale = fl.sound_speed * fl.sound_speed / h;
   const double t = t_;
   const int cell_first = ranks_.own_cells(grid_).first, cell_last = ranks_.own_cells(grid_).second;
@@ -72,7 +73,7 @@ void Simulation::evaluate_rates_with() {
 
 #pragma omp parallel reduction(+ : pairs, inside) num_threads(threads_)
   {
-    double* wacc = wall_scratch_.data() + static_cast<std::size_t>(omp_get_thread_num()) * nwall * 4;
+    double* wacc = wall_scratch_.data() + static_cast<std::size_t>(omp_get_thread_num()) * nwall * kWallSums;
     NeighbourRange nb[kMaxNeighbourRanges];
 #pragma omp for schedule(static)
     for (int c = cell_first; c < cell_last; ++c) {
@@ -140,7 +141,7 @@ void Simulation::evaluate_rates_with() {
           const double near_d = pn[near].distance;
           const Vec3 near_n = pn[near].normal;
           if (near_d < 0.0) ++inside;
-          double* acc = wacc + w * 4;
+          double* acc = wacc + w * kWallSums;
           for (int k = 0; k < npc; ++k) {
             const geometry::WallPiece& q = pc[k];
             Vec3 G;
@@ -173,14 +174,21 @@ void Simulation::evaluate_rates_with() {
             // therefore takes the traction of the symmetric stress, which is the same sum with the ghost fluid
             // moving rigidly with the wall (its rotation carried over the distance d). For a fixed or sliding
             // wall the two are the same and this is Newton's third law.
+            //
+            // The traction on the wall leaves out the uniform p_bg: on a closed wall its exact force and torque are
+            // zero, but their quadrature over the particles next to a turning screw is not: at 0.4 mm it was 40 %
+            // of a kneading block's power.
             const auto& nq = pn[k];
             const Vec3 dv_rigid = dv - nq.distance * spin[w].cross(nq.normal);
-            const Vec3 f = -m * (push - cvis * dv_rigid);
+            const Vec3 f_bg = (-2.0 * m * p_bg / rhoi) * G, f_visc = (m * cvis) * dv_rigid;
+            const Vec3 f = -m * push + f_visc - f_bg;
             const Vec3 lever = xv - nq.distance * nq.normal - axis_point[w];
             acc[0] += f.x();
             acc[1] += f.y();
             acc[2] += f.z();
             acc[3] += lever.cross(f).dot(axis_dir[w]);
+            acc[4] += lever.cross(f_visc).dot(axis_dir[w]);
+            acc[5] += lever.cross(f_bg).dot(axis_dir[w]);
           }
         }
         if constexpr (Diffuse) drho += diff_scale * diff;
@@ -196,19 +204,17 @@ void Simulation::evaluate_rates_with() {
   ranks_.sum(counters, 2);
   pairs_ += counters[0];
   inside_solid_ = static_cast<long>(counters[1]);
-  const int threads = static_cast<int>(wall_scratch_.size() / std::max<std::size_t>(1, nwall * 4));
+  const int threads = static_cast<int>(wall_scratch_.size() / std::max<std::size_t>(1, nwall * kWallSums));
   for (std::size_t w = 0; w < nwall; ++w) {
-    Vec3 f = Vec3::Zero();
-    double tq = 0.0;
+    double sums[kWallSums] = {};
     for (int th = 0; th < threads; ++th) {
-      const double* acc = wall_scratch_.data() + (static_cast<std::size_t>(th) * nwall + w) * 4;
-      f += Vec3(acc[0], acc[1], acc[2]);
-      tq += acc[3];
+      const double* acc = wall_scratch_.data() + (static_cast<std::size_t>(th) * nwall + w) * kWallSums;
+      for (int e = 0; e < kWallSums; ++e) sums[e] += acc[e];
     }
-    double sums[4] = {f.x(), f.y(), f.z(), tq};
-    ranks_.sum(sums, 4);
+    ranks_.sum(sums, kWallSums);
     wall_force_[w] = Vec3(sums[0], sums[1], sums[2]);
     wall_torque_[w] = sums[3];
+    wall_torque_parts_[w] = {sums[4], sums[5]};
   }
 }
 

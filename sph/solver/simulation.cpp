@@ -78,7 +78,8 @@ Simulation::Simulation(Setup setup)
   wall_force_.assign(s_.walls.size(), Vec3::Zero());
   wall_torque_.assign(s_.walls.size(), 0.0);
   threads_ = static_cast<int>(std::clamp<std::size_t>(n / kParticlesPerThread, 1, omp_get_max_threads()));
-  wall_scratch_.assign(static_cast<std::size_t>(threads_) * s_.walls.size() * 4, 0.0);
+  wall_scratch_.assign(static_cast<std::size_t>(threads_) * s_.walls.size() * kWallSums, 0.0);
+  wall_torque_parts_.assign(s_.walls.size(), {});
 
   pr_.assign(n, 0.0);
   inv_rho_.assign(n, 0.0);

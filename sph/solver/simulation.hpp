@@ -78,9 +78,16 @@ class Simulation {
   // Sets every density to ρ0, so that the pressure is p_bg everywhere: the constant-pressure forces of packing.
   void reset_densities();
 
-  // Force [N] and torque about the wall's axis [N m] that the fluid exerts on wall k, at time().
+  // Force [N] and torque about the wall's axis [N m] that the fluid exerts on wall k, at time(), of the pressure
+  // relative to p_bg (a uniform pressure has no force or torque on a closed wall) and the viscous stress.
   const Vec3& wall_force(std::size_t k) const { return wall_force_[k]; }
   double wall_torque(std::size_t k) const { return wall_torque_[k]; }
+  // The viscous part of wall_torque(k), and the torque of the uniform p_bg that the wall quadrature gives and
+  // wall_torque(k) leaves out (its error, as the exact value is zero).
+  struct TorqueParts {
+    double viscous = 0.0, background = 0.0;
+  };
+  const TorqueParts& wall_torque_parts(std::size_t k) const { return wall_torque_parts_[k]; }
   Vec3 mean_velocity() const;
   double kinetic_energy() const;
   double max_density_deviation() const;
@@ -115,7 +122,9 @@ class Simulation {
   long inside_solid_ = 0;
   std::vector<Vec3> wall_force_;
   std::vector<double> wall_torque_;
-  std::vector<double> wall_scratch_;  // per-thread force and torque sums
+  std::vector<TorqueParts> wall_torque_parts_;
+  static constexpr int kWallSums = 6;  // force (3), torque, its viscous and background parts
+  std::vector<double> wall_scratch_;   // per-thread wall sums
   std::vector<double> pr_, inv_rho_;  // p/rho^2 and 1/rho of the current evaluation
 };
 

@@ -1,4 +1,5 @@
-// `tsesim run` end to end: the shipped screw without its library, a full run, an impossible operating point.
+// `tsesim run` end to end: the shipped screw with and without its shipped library, a full run, an impossible
+// operating point.
 #include <gtest/gtest.h>
 
 #include "support/run_tsesim.hpp"
@@ -26,6 +27,20 @@ fs::path fresh(const std::string& name) {
   return dir;
 }
 
+// What every run of the shipped screw at its operating point must give, whatever the coefficients: mass conserved
+// to the die, the mean residence time the hold-up over the throughput, power drawn, a filled zone.
+void expect_consistent_run(const fs::path& out) {
+  for (const char* f : {"profiles.csv", "rtd.csv", "timeseries.csv", "elements.csv", "summary.json", "run.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  std::ifstream in(out / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  EXPECT_NEAR(s["throughput_kg_h"].get<double>(), 0.5, 1e-6);
+  EXPECT_NEAR(s["rtd"]["mean_s"].get<double>() / s["rtd"]["holdup_over_throughput_s"].get<double>(), 1.0, 1e-6);
+  EXPECT_EQ(s["elements"], 21);
+  EXPECT_GT(s["power_W"].get<double>(), 0.0);
+  EXPECT_FALSE(s["filled_zones"].empty());
+}
+
 }  // namespace
 
 TEST(RunCommand, MissingShippedLibraryIsAClearInputError) {
@@ -39,19 +54,22 @@ TEST(RunCommand, MissingShippedLibraryIsAClearInputError) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(RunCommand, TheMainJobRunsWithTheShippedLibrary) {
+  if (!fs::exists(fs::path(TSESIM_SOURCE_DIR) / "configs/library/nano16.json"))
+    GTEST_SKIP() << "the calibrated NANO16 library has not shipped yet";
+  // The README's main job: the shipped screw with the default (shipped) library.
+  const fs::path out = fresh("tsesim_run_shipped");
+  const auto r = run_cmd("-q run nano16_hme -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  expect_consistent_run(out);
+  fs::remove_all(out);
+}
+
 TEST(RunCommand, WritesProfilesRtdAndSummary) {
   const fs::path out = fresh("tsesim_run_nano16");
   const auto r = run_cmd("-q run nano16_hme --library " + kLibrary + " -o " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  for (const char* f : {"profiles.csv", "rtd.csv", "timeseries.csv", "elements.csv", "summary.json", "run.json"})
-    EXPECT_TRUE(fs::exists(out / f)) << f;
-  std::ifstream in(out / "summary.json");
-  const auto s = nlohmann::json::parse(in);
-  EXPECT_NEAR(s["throughput_kg_h"].get<double>(), 0.5, 1e-6);
-  EXPECT_NEAR(s["rtd"]["mean_s"].get<double>() / s["rtd"]["holdup_over_throughput_s"].get<double>(), 1.0, 1e-6);
-  EXPECT_EQ(s["elements"], 21);
-  EXPECT_GT(s["power_W"].get<double>(), 0.0);
-  EXPECT_FALSE(s["filled_zones"].empty());
+  expect_consistent_run(out);
   fs::remove_all(out);
 }
 

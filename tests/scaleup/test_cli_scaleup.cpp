@@ -37,7 +37,7 @@ bool shipped(const std::string& machine) {
 }
 
 TEST(ScaleupCli, MissingShippedLibrariesAreClearInputErrors) {
-  if (shipped("nano16") || shipped("micro27")) GTEST_SKIP() << "a calibrated library has shipped";
+  if (shipped("nano16") && shipped("micro27")) GTEST_SKIP() << "both calibrated libraries have shipped";
   const fs::path out = fresh("tsesim_scaleup_nolib");
   struct Case {
     std::string args, option, machine;
@@ -46,6 +46,7 @@ TEST(ScaleupCli, MissingShippedLibrariesAreClearInputErrors) {
                         Case{"compare --library-from " + kNanoLibrary, "--library-to", "micro27"},
                         Case{"scaleup nano16_hme", "--library-from", "nano16"},
                         Case{"scaleup nano16_hme --library-from " + kNanoLibrary, "--library-to", "micro27"}}) {
+    if (shipped(c.machine)) continue;
     const auto r = run_tsesim(c.args + " -o " + out.string());
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find("\"" + c.machine + "\""), std::string::npos) << r.output;
