@@ -74,6 +74,9 @@ class CalibrateCommand : public Command {
                       ->check(CLI::Range(2, 20));
     sub.add_option("--element-points", element_points_,
                    "Operating points of one element, ID=N (repeatable), e.g. K60=2");
+    sub.add_option("--extra-points", extra_points_, "Points a conveying element's plan may add where its line misses "
+                                                    "its points by more than their errors")
+        ->check(CLI::Range(0, 10));
     sub.add_option("--overshoot", overshoot_, "Farthest operating point as a multiple of the back-flow dp* (a "
                                               "conveying element's plan aims beyond back-flow)")
         ->check(CLI::Range(1.01, 4.0));
@@ -163,6 +166,7 @@ class CalibrateCommand : public Command {
     calib::PlanRule rule;
     rule.points = points_;
     rule.overshoot = overshoot_;
+    rule.extra_points = extra_points_;
     const auto results = calib::run_campaign(tasks, rule, calib::RunCache(cache_dir), runner.runner(), ranks);
 
     // Fits of the simulated elements, then the library's list with the mirrored twins.
@@ -228,7 +232,7 @@ class CalibrateCommand : public Command {
     folder.finish({{"machine", machine_}, {"elements", sel.library}, {"simulated", sel.simulate},
                    {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
                    {"sound_speed_m_s", sound_speed_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"points", points_}, {"element_points", element_points_},
-                   {"overshoot", overshoot_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_},
+                   {"overshoot", overshoot_}, {"extra_points", extra_points_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_},
                    {"tracer_start_rev", tracer_start_rev_}, {"quick", quick_}},
                   {{"library_written", write}, {"missing", missing}, {"failures", failures}});
     if (failures.empty() && missing.empty()) return 0;
@@ -308,6 +312,7 @@ class CalibrateCommand : public Command {
   double tracer_start_rev_ = sph::ElementRunControl{}.tracer_start_revolutions;
   int points_ = 4;
   double overshoot_ = calib::PlanRule{}.overshoot;
+  int extra_points_ = calib::PlanRule{}.extra_points;
   bool mixing_ = false, quick_ = false, partial_ = false, check_mirror_ = false;
   CLI::Option *dx_opt_ = nullptr, *tol_opt_ = nullptr, *rev_opt_ = nullptr, *points_opt_ = nullptr,
               *mixing_rev_opt_ = nullptr;

@@ -52,6 +52,16 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
   EXPECT_NE(points.output.find("--element-points C15=2.5: expected a whole number of points from 2 to 20"),
             std::string::npos)
       << points.output;
+  // The plan and mixing options parse (the error is then the unknown element's) and refuse values out of range.
+  const auto parsed = run_tsesim("calibrate --machine nano16 --elements C99 --extra-points 0 --mixing-rev 1.5 "
+                                 "--tol-abs-vstar 1e-3 --tracer-start-rev 0.1 -o " + tmp.path().string());
+  EXPECT_NE(parsed.output.find("\"C99\" is not in the catalog"), std::string::npos) << parsed.output;
+  for (const char* bad : {"--extra-points -1", "--mixing-rev 0", "--tol-abs-vstar -1e-3", "--tracer-start-rev -1"}) {
+    const auto r = run_tsesim(std::string("calibrate --machine nano16 --elements C15 ") + bad + " -o " +
+                              tmp.path().string());
+    EXPECT_EQ(r.code, 2) << bad << "\n" << r.output;
+    EXPECT_NE(r.output.find(std::string(bad).substr(0, std::string(bad).find(' '))), std::string::npos) << r.output;
+  }
   // The farthest point must lie beyond back-flow.
   const auto shy = run_tsesim("calibrate --machine nano16 --elements C15 --overshoot 0.9 -o " + tmp.path().string());
   EXPECT_EQ(shy.code, 2) << shy.output;
