@@ -176,7 +176,7 @@ void Simulation::evaluate_rates_with() {
             // wall the two are the same and this is Newton's third law.
             //
             // The traction on the wall leaves out the uniform p_bg: on a closed wall its exact force and torque are
-            // zero, but their quadrature over the particles next to a turning screw is not: at 0.4 mm it was 40 %
+            // zero, but their quadrature over the particles next to a turning screw is not: at 0.4 mm it was 43-48 %
             // of a kneading block's power.
             const auto& nq = pn[k];
             const Vec3 dv_rigid = dv - nq.distance * spin[w].cross(nq.normal);
