@@ -74,6 +74,8 @@ class CalibrateCommand : public Command {
                       ->check(CLI::Range(2, 20));
     sub.add_option("--element-points", element_points_,
                    "Operating points of one element, ID=N (repeatable), e.g. K60=2");
+    sub.add_option("--element-extra-points", element_extra_points_,
+                   "Extra points of one element's plan, ID=N (repeatable), e.g. K30=0");
     sub.add_option("--extra-points", extra_points_, "Points a conveying element's plan may add where its line misses "
                                                     "its points by more than their errors")
         ->check(CLI::Range(0, 10));
@@ -125,6 +127,10 @@ class CalibrateCommand : public Command {
     for (const auto& [id, n] : points_of)
       if (n != std::floor(n) || n < 2 || n > 20)
         throw InputError(fmt::format("--element-points {}={:g}: expected a whole number of points from 2 to 20", id, n));
+    const auto extra_of = per_element(element_extra_points_, "--element-extra-points", "N", true);
+    for (const auto& [id, n] : extra_of)
+      if (n != std::floor(n) || n > 10)
+        throw InputError(fmt::format("--element-extra-points {}={:g}: expected a whole number from 0 to 10", id, n));
     for (const auto& id : sel.simulate) {
       const std::string ref = machine_ + "/" + id;
       auto g = geometry::ElementGeometry::load(ref);
@@ -142,12 +148,14 @@ class CalibrateCommand : public Command {
           e.stagger * 180.0 / std::numbers::pi, g.machine().flights);
       tasks.push_back({id, neutral, calib::estimated_conductance(g),
                        o.density * g.machine().barrel_bore / (o.viscosity * o.speed_rps), mixing_,
-                       points_of.count(id) ? static_cast<int>(points_of.at(id)) : 0});
+                       points_of.count(id) ? static_cast<int>(points_of.at(id)) : 0,
+                       extra_of.count(id) ? static_cast<int>(extra_of.at(id)) : -1});
       configs.push_back(read_json(config::resolve(ref, "elements")));
       setups.push_back({ref, std::move(g), o});
     }
     for (const auto& [option, of] : {std::pair{"--element-dx-mm", &dx_of}, {"--element-repulsion-r0-over-dx", &r0_of},
-                                     {"--element-pbg-Pa", &pbg_of}, {"--element-points", &points_of}})
+                                     {"--element-pbg-Pa", &pbg_of}, {"--element-points", &points_of},
+                                     {"--element-extra-points", &extra_of}})
       for (const auto& [id, unused] : *of)
         if (std::find(sel.simulate.begin(), sel.simulate.end(), id) == sel.simulate.end())
           throw InputError(fmt::format("{} {}: the element is not simulated in this campaign", option, id));
@@ -231,7 +239,7 @@ class CalibrateCommand : public Command {
     }
     folder.finish({{"machine", machine_}, {"elements", sel.library}, {"simulated", sel.simulate},
                    {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
-                   {"sound_speed_m_s", sound_speed_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"points", points_}, {"element_points", element_points_},
+                   {"sound_speed_m_s", sound_speed_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"points", points_}, {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
                    {"overshoot", overshoot_}, {"extra_points", extra_points_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_},
                    {"tracer_start_rev", tracer_start_rev_}, {"quick", quick_}},
                   {{"library_written", write}, {"missing", missing}, {"failures", failures}});
@@ -266,9 +274,9 @@ class CalibrateCommand : public Command {
     if (!mixing_rev_opt_->count()) mixing_rev_ = 1.0;
   }
 
-  // ID=VALUE pairs of a repeatable per-element option, VALUE positive.
+  // ID=VALUE pairs of a repeatable per-element option, VALUE positive (or zero, where `zero_allowed`).
   static std::map<std::string, double> per_element(const std::vector<std::string>& pairs, const char* option,
-                                                   const char* value) {
+                                                   const char* value, bool zero_allowed = false) {
     std::map<std::string, double> m;
     for (const auto& s : pairs) {
       const auto eq = s.find('=');
@@ -277,8 +285,9 @@ class CalibrateCommand : public Command {
         v = eq == std::string::npos ? 0.0 : std::stod(s.substr(eq + 1));
       } catch (const std::exception&) {
       }
-      if (eq == std::string::npos || eq == 0 || !(v > 0.0))
-        throw InputError(fmt::format("{} \"{}\": expected ID={} with a positive {}", option, s, value, value));
+      if (eq == std::string::npos || eq == 0 || !(v > 0.0 || (zero_allowed && v == 0.0)))
+        throw InputError(fmt::format("{} \"{}\": expected ID={} with a {} {}", option, s, value,
+                                     zero_allowed ? "non-negative" : "positive", value));
       m[s.substr(0, eq)] = v;
     }
     return m;
@@ -298,7 +307,7 @@ class CalibrateCommand : public Command {
   }
 
   std::string machine_, cache_, output_, plots_;
-  std::vector<std::string> elements_, element_dx_, element_r0_, element_pbg_, element_points_;
+  std::vector<std::string> elements_, element_dx_, element_r0_, element_pbg_, element_points_, element_extra_points_;
   // The defaults are the element run's own (thesis §3.3.3).
   double dx_mm_ = sph::ElementRunOptions{}.dx * 1e3, sound_speed_ = sph::ElementRunOptions{}.sound_speed;
   double repulsion_r0_ = sph::ElementRunOptions{}.repulsion_r0_over_dx;

@@ -180,6 +180,7 @@ std::vector<ElementCampaign> run_campaign(std::span<const ElementTask> tasks, co
       if (!open[t]) continue;
       PlanRule own = rule;
       if (tasks[t].points > 0) own.points = tasks[t].points;
+      if (tasks[t].extra_points >= 0) own.extra_points = tasks[t].extra_points;
       const PlanStep step = plan_next(plan_points(out[t]), tasks[t].neutral, tasks[t].conductance, own);
       out[t].plan_note = step.note;
       if (step.dp_star.empty()) {

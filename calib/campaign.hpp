@@ -33,6 +33,7 @@ struct ElementTask {
   double dp_star_per_fz = 0.0;  // Δp* of f_z = 1 m/s2: ρ D/(η n) [s2/m]
   bool run_mixing = false;      // run the mixing point when it is not cached (it is always looked up)
   int points = 0;               // operating points of this element; 0: the rule's
+  int extra_points = -1;        // extra points of this element's plan; -1: the rule's
 };
 
 enum class Failure { none, input, unstable, internal };

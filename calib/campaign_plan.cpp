@@ -126,7 +126,13 @@ PlanStep plan_next(std::span<const PlanPoint> done, bool neutral, double conduct
                             no_drag ? ", V* at f_z = 0 is zero within its error (fitted as through the origin)" : "")};
   }
   if (done.size() >= cap) return {{}, fmt::format("stopped at the cap of {} runs, still wanted: {}", cap, why)};
-  want.resize(std::min(want.size(), cap - done.size()));
+  // Where the cap leaves room for fewer than the targets, the farthest go first: a characteristic must reach beyond
+  // back-flow, and the gap left in between costs the fit less than a missing end.
+  const std::size_t room = cap - done.size();
+  if (want.size() > room) {
+    std::stable_sort(want.begin(), want.end(), [](double a, double b) { return std::abs(a) > std::abs(b); });
+    want.resize(room);
+  }
   return {want, why};
 }
 

@@ -27,7 +27,7 @@ nlohmann::json element_run_inputs(const std::string& element, const ElementScene
           {"repulsion_r0_over_dx", o.repulsion_r0_over_dx},
           {"mixing", c.mixing},
           // P* from the wall traction of p − p_bg (Simulation::wall_torque); runs before it took p whole.
-          {"wall_traction", "pressure_above_background"}};
+          {"wall_traction", "reaction_of_the_force_on_the_fluid"}};
   // Only when set, so that the runs cached before the option keep their keys.
   if (o.hold_free_volume) inputs["hold_free_volume"] = true;
   if (o.density_diffusion_delta > 0.0) inputs["density_diffusion_delta"] = o.density_diffusion_delta;
@@ -57,7 +57,7 @@ nlohmann::json element_run_summary(const std::string& element, const ElementScen
   summary["particle_steps_per_s"] = r.particle_steps_per_s;
   summary["pair_interactions_per_s"] = r.pairs_per_s;
   summary["P_star_viscous"] = r.p_viscous_mean;
-  summary["P_star_background_left_out"] = r.p_background_mean;
+  summary["P_star_background_quadrature"] = r.p_background_mean;
   if (c.mixing) {
     nlohmann::json mix;
     mix["tracer_time_s"] = r.mixing.tracer_time;

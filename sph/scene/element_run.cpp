@@ -160,7 +160,7 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
         const auto fast = diag::fast_particle_census(sim.particles(), sim.setup().walls, t, 2.0 * tip);
         const auto pressure = diag::pressure_census(sim.particles());
         const auto near = diag::wall_proximity_census(sim.particles(), sim.setup().walls, t, sim.h(), scene.dx);
-        spdlog::debug("t = {:.5g} s (step {}): V* = {:.5g}, P* = {:.5g} (viscous {:.5g}; left out, p_bg's {:.4g}), "
+        spdlog::debug("t = {:.5g} s (step {}): V* = {:.5g}, P* = {:.5g} (viscous {:.5g}; of it p_bg's quadrature {:.4g}), "
                       "max |rho/rho0 - 1| = {:.4f}, max |v| = {:.3g} tip speeds; {} particles above 2, at {:.2f} dx "
                       "from a wall, |v_n| {:.3g} |v_t| {:.3g} tip speeds; median p {:.0f} Pa, {} particles at p < 0",
                       t, sim.steps(), r.v_star.back(), r.p_star.back(), r.p_star_viscous.back(),

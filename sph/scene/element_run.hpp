@@ -64,8 +64,8 @@ RunClock run_clock(const geometry::ElementGeometry& g, const ElementRunOptions& 
 struct ElementRunResult {
   std::vector<double> t, v_star, p_star;
   diag::SeriesAnalysis v, p;
-  // Parts of P* (Simulation::TorqueParts) over P*'s averaging window: the viscous traction's, and the uniform
-  // p_bg's that the wall quadrature gives and P* leaves out.
+  // Parts of P* (Simulation::TorqueParts) over P*'s averaging window: the viscous traction's, and that of the
+  // uniform p_bg in the wall quadrature.
   std::vector<double> p_star_viscous, p_star_background;
   double p_viscous_mean = 0.0, p_background_mean = 0.0;
   double dp_star = 0.0;

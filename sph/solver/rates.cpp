@@ -175,13 +175,15 @@ void Simulation::evaluate_rates_with() {
             // moving rigidly with the wall (its rotation carried over the distance d). For a fixed or sliding
             // wall the two are the same and this is Newton's third law.
             //
-            // The traction on the wall leaves out the uniform p_bg: on a closed wall its exact force and torque are
-            // zero, but their quadrature over the particles next to a turning screw is not: at 0.4 mm it was 43-48 %
-            // of a kneading block's power.
+            // The pressure traction is the reaction of the push on the fluid, p_bg included. The quadrature of a
+            // uniform p_bg over the particles next to a turning screw is not zero (its exact value is), but the
+            // fluid feels it: leaving it out of the wall's traction (tried in sitting 7) gave a P* that drifted
+            // for the whole run as the layers at the flanks rearranged, while the full traction stayed steady.
+            // Its share is reported apart.
             const auto& nq = pn[k];
             const Vec3 dv_rigid = dv - nq.distance * spin[w].cross(nq.normal);
             const Vec3 f_bg = (-2.0 * m * p_bg / rhoi) * G, f_visc = (m * cvis) * dv_rigid;
-            const Vec3 f = -m * push + f_visc - f_bg;
+            const Vec3 f = -m * push + f_visc;
             const Vec3 lever = xv - nq.distance * nq.normal - axis_point[w];
             acc[0] += f.x();
             acc[1] += f.y();

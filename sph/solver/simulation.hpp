@@ -78,12 +78,12 @@ class Simulation {
   // Sets every density to ρ0, so that the pressure is p_bg everywhere: the constant-pressure forces of packing.
   void reset_densities();
 
-  // Force [N] and torque about the wall's axis [N m] that the fluid exerts on wall k, at time(), of the pressure
-  // relative to p_bg (a uniform pressure has no force or torque on a closed wall) and the viscous stress.
+  // Force [N] and torque about the wall's axis [N m] that the fluid exerts on wall k, at time(): the reaction of the
+  // wall's pressure, repulsion and viscous forces on the fluid.
   const Vec3& wall_force(std::size_t k) const { return wall_force_[k]; }
   double wall_torque(std::size_t k) const { return wall_torque_[k]; }
-  // The viscous part of wall_torque(k), and the torque of the uniform p_bg that the wall quadrature gives and
-  // wall_torque(k) leaves out (its error, as the exact value is zero).
+  // The viscous part of wall_torque(k), and the part of the uniform p_bg in its quadrature (whose exact value on a
+  // closed wall is zero).
   struct TorqueParts {
     double viscous = 0.0, background = 0.0;
   };

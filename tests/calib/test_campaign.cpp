@@ -68,6 +68,23 @@ TEST(CalibCampaign, AnElementsOwnPointCountOverridesTheRule) {
   EXPECT_EQ(out[1].points.size(), 2u);
 }
 
+TEST(CalibCampaign, AnElementsOwnExtraPointsOverrideTheRule) {
+  // An estimate ten times too high makes the probe weak, so the rule's plan takes extra points; with none of its
+  // own the element stops at its three.
+  TempDir tmp;
+  Oracle a = c15(), b = c15();
+  b.name = "C15-copy";
+  OracleRunner r{{a, b}};
+  std::vector<ElementTask> tasks{task_of(a, 10.0 * a.A1 / a.A2), task_of(b, 10.0 * b.A1 / b.A2)};
+  tasks[0].extra_points = 0;
+  PlanRule rule;
+  rule.points = 3;
+  const auto out = run_campaign(tasks, rule, RunCache(tmp.path()), r.runner(), {});
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].points.size(), 3u);
+  EXPECT_GT(out[1].points.size(), 3u);
+}
+
 TEST(CalibCampaign, ASecondCampaignOverTheSameCacheRunsNothing) {
   TempDir tmp;
   OracleRunner first{{c15(), k60()}};

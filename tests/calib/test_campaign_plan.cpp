@@ -57,6 +57,20 @@ TEST(CalibCampaignPlan, ExactConductanceGivesTheFourTargetsInThreeRounds) {
   EXPECT_NE(d.note.find("done"), std::string::npos) << d.note;
 }
 
+TEST(CalibCampaignPlan, ThreePointsWithoutExtrasReachBeyondBackFlow) {
+  // f_z = 0, the probe (from an estimate twice too high, so at a quarter of the way) and one more: the one more is
+  // the far end, not the middle target.
+  PlanRule rule;
+  rule.points = 3;
+  rule.extra_points = 0;
+  const auto d = drive(kC15, false, 2.0 * kC15.A1 / kC15.A2, rule);
+  ASSERT_GE(d.points.size(), 2u);
+  EXPECT_NEAR(d.points[1].dp_star, 1.25 * kC15.A2 / 4, 1e-9 * kC15.A2);
+  ASSERT_EQ(d.points.size(), 3u);
+  EXPECT_NEAR(d.points[2].dp_star, 1.25 * kC15.A2, 1e-9 * kC15.A2);
+  EXPECT_NEAR(min_v(d), -0.25 * kC15.A1, 1e-12);
+}
+
 TEST(CalibCampaignPlan, AnEstimateTenTimesOffEitherWayStillSpansToBeyondBackFlow) {
   for (double off : {10.0, 0.1}) {
     const auto d = drive(kC15, false, off * kC15.A1 / kC15.A2);

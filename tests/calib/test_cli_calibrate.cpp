@@ -52,8 +52,14 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
   EXPECT_NE(points.output.find("--element-points C15=2.5: expected a whole number of points from 2 to 20"),
             std::string::npos)
       << points.output;
+  const auto extra = run_tsesim("calibrate --machine nano16 --elements C15 --element-extra-points C15=1.5 -o " +
+                                tmp.path().string());
+  EXPECT_EQ(extra.code, 2) << extra.output;
+  EXPECT_NE(extra.output.find("--element-extra-points C15=1.5: expected a whole number from 0 to 10"),
+            std::string::npos)
+      << extra.output;
   // The plan and mixing options parse (the error is then the unknown element's) and refuse values out of range.
-  const auto parsed = run_tsesim("calibrate --machine nano16 --elements C99 --extra-points 0 --mixing-rev 1.5 "
+  const auto parsed = run_tsesim("calibrate --machine nano16 --elements C99 --extra-points 0 --element-extra-points C99=0 --mixing-rev 1.5 "
                                  "--tol-abs-vstar 1e-3 --tracer-start-rev 0.1 -o " + tmp.path().string());
   EXPECT_NE(parsed.output.find("\"C99\" is not in the catalog"), std::string::npos) << parsed.output;
   for (const char* bad : {"--extra-points -1", "--mixing-rev 0", "--tol-abs-vstar -1e-3", "--tracer-start-rev -1"}) {
