@@ -44,10 +44,11 @@ void expect_consistent_run(const fs::path& out) {
 }  // namespace
 
 TEST(RunCommand, MissingShippedLibraryIsAClearInputError) {
-  if (fs::exists(fs::path(TSESIM_SOURCE_DIR) / "configs/library/nano16.json"))
-    GTEST_SKIP() << "the calibrated NANO16 library has shipped";
+  // MICRO27's library is the one not shipped yet; once it is, this needs a machine without one.
+  if (fs::exists(fs::path(TSESIM_SOURCE_DIR) / "configs/library/micro27.json"))
+    GTEST_SKIP() << "the calibrated MICRO27 library has shipped";
   const fs::path out = fresh("tsesim_run_nolib");
-  const auto r = run_cmd("run nano16_hme -o " + out.string());
+  const auto r = run_cmd("run micro27_hme -o " + out.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("is not there yet"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--library"), std::string::npos) << r.output;
