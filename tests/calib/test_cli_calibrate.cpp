@@ -28,50 +28,33 @@ TEST(CalibCli, AnElementWhoseRunFailsLeavesNoLibraryAndNoCacheEntry) {
 
 TEST(CalibCli, BadRequestsAreInputErrors) {
   TempDir tmp;
-  const auto unknown = run_tsesim("calibrate --machine nano16 --elements C99 -o " + tmp.path().string());
-  EXPECT_EQ(unknown.code, 2) << unknown.output;
-  EXPECT_NE(unknown.output.find("\"C99\" is not in the catalog"), std::string::npos) << unknown.output;
-  const auto quick = run_tsesim("calibrate --machine nano16 --quick --output " + std::string(TSESIM_SOURCE_DIR) +
-                                "/configs/library/nano16.json -o " + tmp.path().string());
-  EXPECT_EQ(quick.code, 2) << quick.output;
-  EXPECT_NE(quick.output.find("--quick never writes the shipped library"), std::string::npos) << quick.output;
-  const auto dx = run_tsesim("calibrate --machine nano16 --elements C15 --element-dx-mm C15=abc -o " + tmp.path().string());
-  EXPECT_EQ(dx.code, 2) << dx.output;
-  const auto r0 = run_tsesim("calibrate --machine nano16 --elements C15 --element-repulsion-r0-over-dx K60=0.1 -o " +
-                             tmp.path().string());
-  EXPECT_EQ(r0.code, 2) << r0.output;
-  EXPECT_NE(r0.output.find("--element-repulsion-r0-over-dx K60: the element is not simulated"), std::string::npos)
-      << r0.output;
-  const auto pbg = run_tsesim("calibrate --machine nano16 --elements C15 --element-pbg-Pa C15=-3 -o " + tmp.path().string());
-  EXPECT_EQ(pbg.code, 2) << pbg.output;
-  EXPECT_NE(pbg.output.find("--element-pbg-Pa \"C15=-3\": expected ID=PA with a positive PA"), std::string::npos)
-      << pbg.output;
-  const auto points = run_tsesim("calibrate --machine nano16 --elements C15 --element-points C15=2.5 -o " +
-                                 tmp.path().string());
-  EXPECT_EQ(points.code, 2) << points.output;
-  EXPECT_NE(points.output.find("--element-points C15=2.5: expected a whole number of points from 2 to 20"),
-            std::string::npos)
-      << points.output;
-  const auto extra = run_tsesim("calibrate --machine nano16 --elements C15 --element-extra-points C15=1.5 -o " +
-                                tmp.path().string());
-  EXPECT_EQ(extra.code, 2) << extra.output;
-  EXPECT_NE(extra.output.find("--element-extra-points C15=1.5: expected a whole number from 0 to 10"),
-            std::string::npos)
-      << extra.output;
-  // The plan and mixing options parse (the error is then the unknown element's) and refuse values out of range.
-  const auto parsed = run_tsesim("calibrate --machine nano16 --elements C99 --extra-points 0 --element-extra-points C99=0 --mixing-rev 1.5 "
-                                 "--tol-abs-vstar 1e-3 --tracer-start-rev 0.1 -o " + tmp.path().string());
-  EXPECT_NE(parsed.output.find("\"C99\" is not in the catalog"), std::string::npos) << parsed.output;
-  for (const char* bad : {"--extra-points -1", "--mixing-rev 0", "--tol-abs-vstar -1e-3", "--tracer-start-rev -1"}) {
-    const auto r = run_tsesim(std::string("calibrate --machine nano16 --elements C15 ") + bad + " -o " +
-                              tmp.path().string());
-    EXPECT_EQ(r.code, 2) << bad << "\n" << r.output;
-    EXPECT_NE(r.output.find(std::string(bad).substr(0, std::string(bad).find(' '))), std::string::npos) << r.output;
+  const std::string shipped = std::string(TSESIM_SOURCE_DIR) + "/configs/library/nano16.json";
+  // Each request, and the part of the message that names what is wrong.
+  const std::pair<std::string, std::string> refused[] = {
+      {"--elements C99", "\"C99\" is not in the catalog"},
+      {"--quick --output " + shipped, "--quick never writes the shipped library"},
+      {"--elements C15 --element-dx-mm C15=abc", "--element-dx-mm \"C15=abc\": expected ID=MM with a positive MM"},
+      {"--elements C15 --element-repulsion-r0-over-dx K60=0.1",
+       "--element-repulsion-r0-over-dx K60: the element is not simulated"},
+      {"--elements C15 --element-pbg-Pa C15=-3", "--element-pbg-Pa \"C15=-3\": expected ID=PA with a positive PA"},
+      {"--elements C15 --element-points C15=2.5", "--element-points C15=2.5: expected a whole number of points from 2 to 20"},
+      {"--elements C15 --element-extra-points C15=1.5", "--element-extra-points C15=1.5: expected a whole number from 0 to 10"},
+      {"--elements C15 --extra-points -1", "--extra-points"},
+      {"--elements C15 --mixing-rev 0", "--mixing-rev"},
+      {"--elements C15 --tol-abs-vstar -1e-3", "--tol-abs-vstar"},
+      {"--elements C15 --tracer-start-rev -1", "--tracer-start-rev"},
+      {"--elements C15 --overshoot 0.9", "--overshoot"},  // the farthest point must lie beyond back-flow
+  };
+  for (const auto& [args, message] : refused) {
+    const auto r = run_tsesim("calibrate --machine nano16 " + args + " -o " + tmp.path().string());
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
   }
-  // The farthest point must lie beyond back-flow.
-  const auto shy = run_tsesim("calibrate --machine nano16 --elements C15 --overshoot 0.9 -o " + tmp.path().string());
-  EXPECT_EQ(shy.code, 2) << shy.output;
-  EXPECT_NE(shy.output.find("--overshoot"), std::string::npos) << shy.output;
+  // The plan and mixing options parse: the error is then the unknown element's.
+  const auto parsed = run_tsesim("calibrate --machine nano16 --elements C99 --extra-points 0 --element-extra-points "
+                                 "C99=0 --mixing-rev 1.5 --tol-abs-vstar 1e-3 --tracer-start-rev 0.1 -o " +
+                                 tmp.path().string());
+  EXPECT_NE(parsed.output.find("\"C99\" is not in the catalog"), std::string::npos) << parsed.output;
 }
 
 TEST(CalibCli, LibraryCommandPrintsTheTableAndTheTrendChecks) {
