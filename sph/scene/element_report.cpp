@@ -26,7 +26,8 @@ nlohmann::json element_run_inputs(const std::string& element, const ElementScene
           {"wall_table_spacing_over_dx", o.wall_table_spacing_over_dx},
           {"repulsion_r0_over_dx", o.repulsion_r0_over_dx},
           {"mixing", c.mixing},
-          // P* from the wall traction of p − p_bg (Simulation::wall_torque); runs before it took p whole.
+          // P* from the reaction of the wall's forces on the fluid, p_bg included (Simulation::wall_torque); the
+          // entries that took the traction of p − p_bg are not reused.
           {"wall_traction", "reaction_of_the_force_on_the_fluid"}};
   // Only when set, so that the runs cached before the option keep their keys.
   if (o.hold_free_volume) inputs["hold_free_volume"] = true;

@@ -177,9 +177,8 @@ void Simulation::evaluate_rates_with() {
             //
             // The pressure traction is the reaction of the push on the fluid, p_bg included. The quadrature of a
             // uniform p_bg over the particles next to a turning screw is not zero (its exact value is), but the
-            // fluid feels it: leaving it out of the wall's traction (tried in sitting 7) gave a P* that drifted
-            // for the whole run as the layers at the flanks rearranged, while the full traction stayed steady.
-            // Its share is reported apart.
+            // fluid feels it: leaving it out of the wall's traction gave a P* that drifted for the whole run as the
+            // layers at the flanks rearranged, while the full traction stayed steady. Its share is reported apart.
             const auto& nq = pn[k];
             const Vec3 dv_rigid = dv - nq.distance * spin[w].cross(nq.normal);
             const Vec3 f_bg = (-2.0 * m * p_bg / rhoi) * G, f_visc = (m * cvis) * dv_rigid;

@@ -79,7 +79,7 @@ class Simulation {
   void reset_densities();
 
   // Force [N] and torque about the wall's axis [N m] that the fluid exerts on wall k, at time(): the reaction of the
-  // wall's pressure, repulsion and viscous forces on the fluid.
+  // wall's pressure and repulsion forces on the fluid, and the traction of the symmetric viscous stress.
   const Vec3& wall_force(std::size_t k) const { return wall_force_[k]; }
   double wall_torque(std::size_t k) const { return wall_torque_[k]; }
   // The viscous part of wall_torque(k), and the part of the uniform p_bg in its quadrature (whose exact value on a
