@@ -49,6 +49,10 @@ class CalibrateCommand : public Command {
     dx_opt_ = sub.add_option("--dx-mm", dx_mm_, "Particle spacing [mm]")->check(CLI::PositiveNumber);
     sub.add_option("--element-dx-mm", element_dx_, "Spacing of one element, ID=MM (repeatable), e.g. C15-SG=0.10");
     sub.add_option("--sound-speed-m-s", sound_speed_, "Artificial speed of sound c [m/s]")->check(CLI::PositiveNumber);
+    sub.add_option("--viscosity-Pa-s", viscosity_,
+                   "Dynamic viscosity eta [Pa s] of the runs (the thesis' 0.1 gives Re_E = n D^2 rho/eta = 6.65 on "
+                   "NANO16; keep Re_E <= 10, creeping flow, on a larger bore)")
+        ->check(CLI::PositiveNumber);
     sub.add_option("--pbg-Pa", pbg_, "Background pressure p_bg [Pa] (<0: thesis Table 3.2 value)");
     sub.add_option("--element-pbg-Pa", element_pbg_,
                    "Background pressure of one element, ID=PA (repeatable), e.g. K60=5000");
@@ -136,6 +140,7 @@ class CalibrateCommand : public Command {
       auto g = geometry::ElementGeometry::load(ref);
       sph::ElementRunOptions o;
       o.sound_speed = sound_speed_;
+      o.viscosity = viscosity_;
       o.repulsion_r0_over_dx = r0_of.count(id) ? r0_of.at(id) : repulsion_r0_;
       o.background_pressure = pbg_of.count(id) ? pbg_of.at(id) : pbg_;
       o.max_density_deviation = max_density_deviation_;
@@ -160,6 +165,15 @@ class CalibrateCommand : public Command {
         if (std::find(sel.simulate.begin(), sel.simulate.end(), id) == sel.simulate.end())
           throw InputError(fmt::format("{} {}: the element is not simulated in this campaign", option, id));
 
+    // Thesis §2.3: the characteristics are those of creeping flow, which holds for Re_E <= 10.
+    if (!setups.empty() && is_output_rank()) {
+      const auto& o = setups.front().options;
+      const double D = setups.front().geometry.machine().barrel_bore;
+      const double re = o.speed_rps * D * D * o.density / o.viscosity;
+      if (re > 10.0)
+        spdlog::warn("Re_E = n D^2 rho/eta = {:.3g} > 10 on {}: the runs are not creeping flow (thesis §2.3); raise "
+                     "--viscosity-Pa-s to {:.3g} or more", re, machine_, o.speed_rps * D * D * o.density / 10.0);
+    }
     if (is_output_rank())
       spdlog::info("calibrating {} ({} simulated: {}) on {} rank(s); cache {}", fmt::join(sel.library, ", "),
                    sel.simulate.size(), fmt::join(sel.simulate, ", "), mpi_size(), cache_dir.string());
@@ -239,7 +253,7 @@ class CalibrateCommand : public Command {
     }
     folder.finish({{"machine", machine_}, {"elements", sel.library}, {"simulated", sel.simulate},
                    {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
-                   {"sound_speed_m_s", sound_speed_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"points", points_}, {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
+                   {"sound_speed_m_s", sound_speed_}, {"viscosity_Pa_s", viscosity_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"points", points_}, {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
                    {"overshoot", overshoot_}, {"extra_points", extra_points_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_},
                    {"tracer_start_rev", tracer_start_rev_}, {"quick", quick_}},
                   {{"library_written", write}, {"missing", missing}, {"failures", failures}});
@@ -309,7 +323,8 @@ class CalibrateCommand : public Command {
   std::string machine_, cache_, output_, plots_;
   std::vector<std::string> elements_, element_dx_, element_r0_, element_pbg_, element_points_, element_extra_points_;
   // The defaults are the element run's own (thesis §3.3.3).
-  double dx_mm_ = sph::ElementRunOptions{}.dx * 1e3, sound_speed_ = sph::ElementRunOptions{}.sound_speed;
+  double dx_mm_ = sph::ElementRunOptions{}.dx * 1e3, sound_speed_ = sph::ElementRunOptions{}.sound_speed,
+         viscosity_ = sph::ElementRunOptions{}.viscosity;
   double repulsion_r0_ = sph::ElementRunOptions{}.repulsion_r0_over_dx;
   double diffusion_ = sph::ElementRunOptions{}.density_diffusion_delta;
   double pbg_ = sph::ElementRunOptions{}.background_pressure;

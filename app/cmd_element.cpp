@@ -137,6 +137,9 @@ class ElementCommand : public Command {
     sub.add_option("--mixing-rev", c_.mixing_revolutions, "Revolutions simulated after the tracers are set")
         ->check(CLI::PositiveNumber);
     sub.add_option("--box-mm", box_mm_, "Edge of the cubic segregation sample boxes [mm]")->check(CLI::PositiveNumber);
+    sub.add_option("--segregation-samples-per-rev", c_.segregation_samples_per_revolution,
+                   "Segregation samples per revolution after the tracers are set")
+        ->check(CLI::Range(1, 100000));
     sub.add_option("--vtp-every-rev", vtp_every_rev_,
                    "ParaView particle files (.vtp and a .pvd in <output>/particles) every this many revolutions "
                    "(0: none)")

@@ -26,6 +26,15 @@ Grid make_grid(const BoxLattice& l) {
 
 }  // namespace
 
+BoxLattice anchored_lattice(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double box_m,
+                            const Eigen::Vector3d& anchor) {
+  if (!(box_m > 0.0)) throw InputError(fmt::format("sample box size must be positive, got {} m", box_m));
+  Eigen::Vector3d start;
+  // The small slack keeps a face that lies on lo (to rounding) from adding a slab of boxes below it.
+  for (int k = 0; k < 3; ++k) start[k] = anchor[k] - box_m * std::ceil((anchor[k] - lo[k]) / box_m - 1e-9);
+  return {start, hi, box_m};
+}
+
 BoxRule box_rule_for_spacing(double box_m, double spacing_m, double tolerance) {
   if (!(box_m > 0.0) || !(spacing_m > 0.0))
     throw InputError(fmt::format("box size ({} m) and particle spacing ({} m) must be positive", box_m, spacing_m));

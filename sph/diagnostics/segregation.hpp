@@ -39,6 +39,12 @@ struct BoxLattice {
   double box_m;
 };
 
+// The lattice of `box_m` boxes over [lo, hi] whose faces pass through `anchor`: it starts at or below lo, so that
+// boxes reaching out of [lo, hi] are sampled too (and found empty or cut). Anchoring on the planes where tracers
+// change label keeps every box pure when they are set; anchoring on a symmetry plane gives mirror-image boxes.
+BoxLattice anchored_lattice(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double box_m,
+                            const Eigen::Vector3d& anchor);
+
 // A box is accepted when |count - expected_count| <= tolerance.
 struct BoxRule {
   double expected_count;

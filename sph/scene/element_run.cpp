@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "sph/diagnostics/box_cut.hpp"
 #include "sph/diagnostics/dimensionless.hpp"
 #include "sph/diagnostics/fast_particles.hpp"
 #include "sph/diagnostics/pressure_census.hpp"
@@ -43,10 +44,12 @@ void set_tracers(Simulation& sim, const ElementScene& scene, const geometry::Ele
 
 class SegregationSampler {
  public:
-  SegregationSampler(const ElementScene& scene, const ElementRunControl& c)
-      : lattice_{scene.setup.box.lo, scene.setup.box.hi, c.box_m},
-        rule_(diag::box_rule_for_spacing(c.box_m, scene.dx, c.box_tolerance)),
-        half_diagonal_(0.5 * std::sqrt(3.0) * c.box_m) {}
+  SegregationSampler(const ElementScene& scene, const geometry::ElementGeometry& g, const ElementRunControl& c)
+      // Faces on the tracers' cuts (x = a/2, z = 0 and, where the box divides it, z = L/2) and on the plane y = 0:
+      // every box is pure when the tracers are set, and the left and right screws see mirror-image boxes.
+      : lattice_(diag::anchored_lattice(scene.setup.box.lo, scene.setup.box.hi, c.box_m,
+                                        {0.5 * g.machine().centerline_distance, 0.0, 0.0})),
+        rule_(diag::box_rule_for_spacing(c.box_m, scene.dx, c.box_tolerance)) {}
 
   const diag::BoxRule& rule() const { return rule_; }
 
@@ -60,15 +63,7 @@ class SegregationSampler {
       labels_[1][i] = code % 2;
       labels_[2][i] = code;
     }
-    const double t = sim.time();
-    const auto& walls = sim.setup().walls;
-    // A box is cut when a wall comes closer to its centre than the half diagonal (the distances are exact there).
-    const diag::BoxCutTest cut = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-      const Eigen::Vector3d centre = 0.5 * (lo + hi);
-      for (const auto& w : walls)
-        if (w->sample(centre, t).distance < half_diagonal_) return true;
-      return false;
-    };
+    const diag::BoxCutTest cut = diag::wall_cut_test(sim.setup().walls, sim.time());
     std::array<diag::Segregation, 3> out;
     const int species[3] = {2, 2, 4};
     for (int k = 0; k < 3; ++k) out[k] = diag::segregation(p.x, p.y, p.z, labels_[k], species[k], lattice_, rule_, cut);
@@ -78,7 +73,6 @@ class SegregationSampler {
  private:
   diag::BoxLattice lattice_;
   diag::BoxRule rule_;
-  double half_diagonal_;
   std::array<std::vector<std::uint8_t>, 3> labels_;
 };
 
@@ -112,7 +106,7 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   Progress progress(fmt::format("element {}", g.element().name), c.mixing ? c.tracer_start_revolutions + c.mixing_revolutions
                                                                           : c.max_revolutions,
                     "rev");
-  SegregationSampler sampler(scene, c);
+  SegregationSampler sampler(scene, g, c);
   r.mixing.rule = sampler.rule();
   const double seg_dt = rev_time / c.segregation_samples_per_revolution;
   // Slabs one spacing thick either side of the mid cross-section and of the plane y = 0 through both axes.

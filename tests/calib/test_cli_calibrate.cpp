@@ -43,6 +43,7 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
       {"--elements C15 --mixing-rev 0", "--mixing-rev"},
       {"--elements C15 --tol-abs-vstar -1e-3", "--tol-abs-vstar"},
       {"--elements C15 --tracer-start-rev -1", "--tracer-start-rev"},
+      {"--elements C15 --viscosity-Pa-s 0", "--viscosity-Pa-s"},
       {"--elements C15 --overshoot 0.9", "--overshoot"},  // the farthest point must lie beyond back-flow
   };
   for (const auto& [args, message] : refused) {

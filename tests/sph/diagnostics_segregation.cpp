@@ -129,6 +129,32 @@ TEST(DiagnosticsSegregation, RuleFromTheParticleSpacing) {
   EXPECT_THROW(box_rule_for_spacing(0.0, 0.15e-3), tsesim::InputError);
 }
 
+TEST(DiagnosticsSegregation, AnAnchoredLatticeHasAFaceOnTheAnchorAndCoversTheBounds) {
+  const Eigen::Vector3d lo(-1.3e-3, -0.7e-3, 0.0), hi(3e-3, 2e-3, 5e-3);
+  const auto l = anchored_lattice(lo, hi, 0.5e-3, {0.2e-3, 0.0, 0.0});
+  EXPECT_NEAR(l.lo.x(), -1.3e-3, 1e-15);  // lo itself lies on a face (three boxes below the anchor)
+  EXPECT_NEAR(l.lo.y(), -1.0e-3, 1e-15);  // the face at or below lo
+  EXPECT_NEAR(l.lo.z(), 0.0, 1e-15);
+  EXPECT_EQ(l.hi, hi);
+  EXPECT_DOUBLE_EQ(l.box_m, 0.5e-3);
+  // Two species split at x = 0.2 mm, uniform particles: every anchored box is pure, so S = 1. A lattice offset by
+  // a quarter box has 8 columns of boxes along x with label-0 fractions 1, 1, 0.8 (4 of its 5 particle planes lie
+  // below the split) and 0 five times, the same in every column: mean 0.35 and S^2 = sum (x - 0.35)^2 /
+  // (8 * 0.35 * 0.65) = 1.66 / 1.82.
+  std::vector<double> x, y, z;
+  std::vector<std::uint8_t> labels;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 20; ++j)
+      for (int k = 0; k < 20; ++k) {
+        x.push_back(-1.3e-3 + (i + 0.5) * 0.1e-3), y.push_back(-0.7e-3 + (j + 0.5) * 0.1e-3);
+        z.push_back((k + 0.5) * 0.1e-3), labels.push_back(x.back() < 0.2e-3 ? 0 : 1);
+      }
+  const BoxRule all{125.0, 125.0};
+  EXPECT_NEAR(segregation(x, y, z, labels, 2, l, all).S, 1.0, 1e-12);
+  const BoxLattice shifted{l.lo + Eigen::Vector3d(0.125e-3, 0, 0), hi, 0.5e-3};
+  EXPECT_NEAR(segregation(x, y, z, labels, 2, shifted, all).S, std::sqrt(1.66 / 1.82), 1e-12);
+}
+
 TEST(DiagnosticsSegregation, RejectsBadInput) {
   const auto c = cubic_cloud(2, 2, 2, 3, kBox);
   std::vector<std::uint8_t> labels(c.x.size(), 0);

@@ -102,3 +102,41 @@ TEST(CliElementOutput, GuardStopWithParticleFilesLeavesNothingBehind) {
   EXPECT_TRUE(names_in(parent).empty());
   fs::remove_all(parent);
 }
+
+// The mixing path end to end on the wide test element: full-length cell, tracers set at once, five samples in
+// 0.004 rev. 1.5 mm boxes at dx = 0.5 mm hold 27 particles; the wide element's channels, 1.9 mm deep, leave some of
+// them whole. In so short a run the tracers barely move, so S stays near 1.
+// (Five boxes are left; the run checks the path, the synthetic tests check S and k.)
+TEST(CliElementOutput, MixingRunWritesTheSegregationSeriesTracerPicturesAndTheBoxRule) {
+  const fs::path parent = fresh_parent(), out = parent / "run";
+  const auto r = tsesim::testing::run_tsesim(
+      "-q element " + std::string(TSESIM_SOURCE_DIR) +
+      "/tests/sph/data/wide_C15.json --dx-mm 0.5 --mixing --tracer-start-rev 0 --mixing-rev 0.004 --box-mm 1.5 "
+      "--segregation-samples-per-rev 1000 -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_DOUBLE_EQ(summary["cell_length_mm"].get<double>(), 15.0);  // the full element, not its 5 mm period
+  for (const std::string kind : {"axial", "cross", "quarter"}) {
+    const auto& seg = summary["mixing"][kind]["segregation"];
+    EXPECT_GE(seg["boxes"]["accepted"].get<int>(), 2) << kind << ": " << seg.dump();
+    EXPECT_NE(seg["rule"].get<std::string>().find("1.5 mm"), std::string::npos) << seg["rule"];
+    EXPECT_GT(seg["S"].get<double>(), 0.8) << kind;
+    EXPECT_LE(seg["S"].get<double>(), 1.0 + 1e-12) << kind;
+    const std::string series = read(out / ("segregation_" + kind + ".csv"));
+    EXPECT_EQ(series.rfind("N,S", 0), 0u) << series;
+    const auto rows = std::count(series.begin(), series.end(), '\n') - 1;
+    EXPECT_GE(rows, 4) << series;
+    EXPECT_LE(rows, 6) << series;
+    // The box lattice has faces on the tracers' cuts (x = a/2, z = 0 and 7.5 mm), so every box is pure at N = 0.
+    std::istringstream lines(series);
+    std::string header, first;
+    std::getline(lines, header), std::getline(lines, first);
+    EXPECT_EQ(first.rfind("0,1,", 0), 0u) << series;
+    if (tsesim::gnuplot_available()) {
+      EXPECT_TRUE(fs::exists(out / ("segregation_" + kind + ".png"))) << kind;
+      EXPECT_TRUE(fs::exists(out / ("tracer_" + kind + "_N0.png"))) << kind;
+    }
+  }
+  EXPECT_EQ(names_in(parent), std::set<std::string>{"run"});
+  fs::remove_all(parent);
+}
