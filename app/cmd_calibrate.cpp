@@ -96,6 +96,9 @@ class CalibrateCommand : public Command {
         ->check(CLI::NonNegativeNumber);
     sub.add_flag("--quick", quick_, "Coarse and loose, for trying things: dx 0.3 mm, tol 0.1, 0.5 rev, 3 points, "
                                     "1 mixing rev; writes under out/, never the shipped library");
+    sub.add_flag("--cached-only", cached_only_,
+                 "Fit and write from the run cache alone: an element whose plan needs a run that is not cached fails "
+                 "(nothing is simulated)");
     sub.add_flag("--partial", partial_, "Write the library even when some elements failed, listing them");
     sub.add_flag("--check-mirror", check_mirror_, "Also simulate each requested -LH element that has a config and "
                                                   "compare it with its mirrored twin");
@@ -154,7 +157,7 @@ class CalibrateCommand : public Command {
       tasks.push_back({id, neutral, calib::estimated_conductance(g),
                        o.density * g.machine().barrel_bore / (o.viscosity * o.speed_rps), mixing_,
                        points_of.count(id) ? static_cast<int>(points_of.at(id)) : 0,
-                       extra_of.count(id) ? static_cast<int>(extra_of.at(id)) : -1});
+                       extra_of.count(id) ? static_cast<int>(extra_of.at(id)) : -1, !cached_only_});
       configs.push_back(read_json(config::resolve(ref, "elements")));
       setups.push_back({ref, std::move(g), o});
     }
@@ -337,7 +340,7 @@ class CalibrateCommand : public Command {
   int points_ = 4;
   double overshoot_ = calib::PlanRule{}.overshoot;
   int extra_points_ = calib::PlanRule{}.extra_points;
-  bool mixing_ = false, quick_ = false, partial_ = false, check_mirror_ = false;
+  bool mixing_ = false, quick_ = false, partial_ = false, check_mirror_ = false, cached_only_ = false;
   CLI::Option *dx_opt_ = nullptr, *tol_opt_ = nullptr, *rev_opt_ = nullptr, *points_opt_ = nullptr,
               *mixing_rev_opt_ = nullptr;
 };

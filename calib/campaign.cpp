@@ -55,6 +55,8 @@ PointResult do_point(const ElementTask& t, const Request& q, const RunCache& cac
       r.summary = std::move(*s);
       r.cached = true;
     } else if (!lookup_only) {
+      if (!t.run_uncached)
+        throw InputError(fmt::format("not in the run cache ({}), and only cached runs are used", r.file));
       // Through text, so that a fresh run reads exactly as its cached copy will (non-finite errors become null).
       nlohmann::json s = nlohmann::json::parse(runner.run(q.task, q.fz, q.mixing).dump());
       try {

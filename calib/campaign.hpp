@@ -34,6 +34,7 @@ struct ElementTask {
   bool run_mixing = false;      // run the mixing point when it is not cached (it is always looked up)
   int points = 0;               // operating points of this element; 0: the rule's
   int extra_points = -1;        // extra points of this element's plan; -1: the rule's
+  bool run_uncached = true;     // false: a characteristic point not in the cache fails the element (--cached-only)
 };
 
 enum class Failure { none, input, unstable, internal };

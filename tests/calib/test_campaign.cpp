@@ -103,6 +103,24 @@ TEST(CalibCampaign, ASecondCampaignOverTheSameCacheRunsNothing) {
   }
 }
 
+TEST(CalibCampaign, ACachedOnlyCampaignRunsNothingAndFailsTheElementsItCannotFit) {
+  TempDir tmp;
+  OracleRunner full{{c15()}};
+  auto one = tasks_of(full.oracles);
+  run_campaign(one, {}, RunCache(tmp.path()), full.runner(), {});  // C15's four runs are cached
+  OracleRunner cached_only{{c15(), k60()}};
+  auto tasks = tasks_of(cached_only.oracles);
+  for (auto& t : tasks) t.run_uncached = false;
+  const auto out = run_campaign(tasks, {}, RunCache(tmp.path()), cached_only.runner(), {});
+  EXPECT_TRUE(cached_only.runs.empty());
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_TRUE(out[0].ok()) << out[0].message;
+  EXPECT_EQ(out[0].points.size(), 4u);
+  EXPECT_EQ(out[1].failure, Failure::input);
+  EXPECT_NE(out[1].message.find("not in the run cache (K60_fz0_"), std::string::npos) << out[1].message;
+  EXPECT_EQ(files_in(tmp.path()), 4u);
+}
+
 TEST(CalibCampaign, AnInterruptedCampaignResumesWithTheRunsItLacks) {
   // The first sitting dies after two runs (the runner throws from then on); the second runs only the rest.
   TempDir tmp;
