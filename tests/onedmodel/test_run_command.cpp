@@ -44,11 +44,10 @@ void expect_consistent_run(const fs::path& out) {
 }  // namespace
 
 TEST(RunCommand, MissingShippedLibraryIsAClearInputError) {
-  // MICRO27's library is the one not shipped yet; once it is, this needs a machine without one.
-  if (fs::exists(fs::path(TSESIM_SOURCE_DIR) / "configs/library/micro27.json"))
-    GTEST_SKIP() << "the calibrated MICRO27 library has shipped";
+  // The shipped configs without their libraries: the screw's machine then has none.
+  const auto env = tsesim::testing::config_dir_without_libraries(fresh("tsesim_run_nolib_configs"));
   const fs::path out = fresh("tsesim_run_nolib");
-  const auto r = run_cmd("run micro27_hme -o " + out.string());
+  const auto r = tsesim::testing::run_tsesim_with(env, "run micro27_hme -o " + out.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("is not there yet"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--library"), std::string::npos) << r.output;
@@ -56,8 +55,6 @@ TEST(RunCommand, MissingShippedLibraryIsAClearInputError) {
 }
 
 TEST(RunCommand, TheMainJobRunsWithTheShippedLibrary) {
-  if (!fs::exists(fs::path(TSESIM_SOURCE_DIR) / "configs/library/nano16.json"))
-    GTEST_SKIP() << "the calibrated NANO16 library has not shipped yet";
   // The README's main job: the shipped screw with the default (shipped) library.
   const fs::path out = fresh("tsesim_run_shipped");
   const auto r = run_cmd("-q run nano16_hme -o " + out.string());

@@ -32,12 +32,9 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(in);
 }
 
-bool shipped(const std::string& machine) {
-  return fs::exists(fs::path(TSESIM_SOURCE_DIR) / "configs/library" / (machine + ".json"));
-}
-
 TEST(ScaleupCli, MissingShippedLibrariesAreClearInputErrors) {
-  if (shipped("nano16") && shipped("micro27")) GTEST_SKIP() << "both calibrated libraries have shipped";
+  // The shipped configs without their libraries, so that neither machine has one.
+  const auto env = tsesim::testing::config_dir_without_libraries(fresh("tsesim_scaleup_nolib_configs"));
   const fs::path out = fresh("tsesim_scaleup_nolib");
   struct Case {
     std::string args, option, machine;
@@ -46,8 +43,7 @@ TEST(ScaleupCli, MissingShippedLibrariesAreClearInputErrors) {
                         Case{"compare --library-from " + kNanoLibrary, "--library-to", "micro27"},
                         Case{"scaleup nano16_hme", "--library-from", "nano16"},
                         Case{"scaleup nano16_hme --library-from " + kNanoLibrary, "--library-to", "micro27"}}) {
-    if (shipped(c.machine)) continue;
-    const auto r = run_tsesim(c.args + " -o " + out.string());
+    const auto r = tsesim::testing::run_tsesim_with(env, c.args + " -o " + out.string());
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find("\"" + c.machine + "\""), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("is not there yet"), std::string::npos) << r.output;

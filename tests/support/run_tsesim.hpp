@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace tsesim::testing {
@@ -13,8 +14,10 @@ struct CommandResult {
 };
 
 // `redirect` picks the captured streams: "2>&1" both, "2>/dev/null" stdout only, "2>&1 >/dev/null" stderr only.
-inline CommandResult run_tsesim(const std::string& args, const std::string& redirect = "2>&1") {
-  const std::string cmd = std::string(TSESIM_BINARY) + " " + args + " " + redirect;
+// `env` is put before the program, as `NAME=VALUE ...` for the shell.
+inline CommandResult run_tsesim_with(const std::string& env, const std::string& args,
+                                     const std::string& redirect = "2>&1") {
+  const std::string cmd = env + " " + std::string(TSESIM_BINARY) + " " + args + " " + redirect;
   CommandResult r{-1, ""};
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -23,6 +26,22 @@ inline CommandResult run_tsesim(const std::string& args, const std::string& redi
   const int status = pclose(pipe);
   if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
   return r;
+}
+
+inline CommandResult run_tsesim(const std::string& args, const std::string& redirect = "2>&1") {
+  return run_tsesim_with("", args, redirect);
+}
+
+// A copy of the shipped configs/ in `dir` without its element libraries, for TSESIM_CONFIG_DIR: the machines,
+// elements and screws are there, no library is shipped. Returns the environment assignment that selects it.
+inline std::string config_dir_without_libraries(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path shipped = fs::path(TSESIM_SOURCE_DIR) / "configs";
+  for (const auto& e : fs::directory_iterator(shipped))
+    if (e.path().filename() != "library") fs::copy(e.path(), dir / e.path().filename(), fs::copy_options::recursive);
+  return "TSESIM_CONFIG_DIR=" + dir.string();
 }
 
 }  // namespace tsesim::testing
