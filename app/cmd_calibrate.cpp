@@ -90,6 +90,9 @@ class CalibrateCommand : public Command {
                                       "of cached mixing runs are kept");
     mixing_rev_opt_ = sub.add_option("--mixing-rev", mixing_rev_, "Revolutions of a mixing run after its tracers are set")
                           ->check(CLI::PositiveNumber);
+    sub.add_option("--box-mm", box_mm_, "Edge of a mixing run's cubic segregation sample boxes [mm] (about 3 dx or "
+                                         "more, so that a box holds some 27 particles)")
+        ->check(CLI::PositiveNumber);
     sub.add_option("--tracer-start-rev", tracer_start_rev_,
                    "Revolutions of a mixing run before its tracers are set (later, up to twice this, while the flow "
                    "has not converged)")
@@ -186,6 +189,7 @@ class CalibrateCommand : public Command {
     control.max_revolutions = max_rev_;
     control.mixing_revolutions = mixing_rev_;
     control.tracer_start_revolutions = tracer_start_rev_;
+    control.box_m = box_mm_ * 1e-3;
     calib::ElementPointRunner runner(setups, control);
     calib::RankLayout ranks{mpi_rank(), mpi_size(), allgather_strings};
     calib::PlanRule rule;
@@ -258,7 +262,7 @@ class CalibrateCommand : public Command {
                    {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
                    {"sound_speed_m_s", sound_speed_}, {"viscosity_Pa_s", viscosity_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"points", points_}, {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
                    {"overshoot", overshoot_}, {"extra_points", extra_points_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_},
-                   {"tracer_start_rev", tracer_start_rev_}, {"quick", quick_}},
+                   {"tracer_start_rev", tracer_start_rev_}, {"box_mm", box_mm_}, {"quick", quick_}},
                   {{"library_written", write}, {"missing", missing}, {"failures", failures}});
     if (failures.empty() && missing.empty()) return 0;
     const std::string what =
@@ -337,6 +341,7 @@ class CalibrateCommand : public Command {
   double tol_abs_vstar_ = sph::ElementRunControl{}.tolerance.absolute;
   double mixing_rev_ = sph::ElementRunControl{}.mixing_revolutions;
   double tracer_start_rev_ = sph::ElementRunControl{}.tracer_start_revolutions;
+  double box_mm_ = sph::ElementRunControl{}.box_m * 1e3;
   int points_ = 4;
   double overshoot_ = calib::PlanRule{}.overshoot;
   int extra_points_ = calib::PlanRule{}.extra_points;

@@ -44,6 +44,7 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
       {"--elements C15 --tol-abs-vstar -1e-3", "--tol-abs-vstar"},
       {"--elements C15 --tracer-start-rev -1", "--tracer-start-rev"},
       {"--elements C15 --viscosity-Pa-s 0", "--viscosity-Pa-s"},
+      {"--elements C15 --box-mm -0.5", "--box-mm"},
       {"--elements C15 --overshoot 0.9", "--overshoot"},  // the farthest point must lie beyond back-flow
   };
   for (const auto& [args, message] : refused) {
@@ -53,7 +54,8 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
   }
   // The plan and mixing options parse: the error is then the unknown element's.
   const auto parsed = run_tsesim("calibrate --machine nano16 --elements C99 --extra-points 0 --element-extra-points "
-                                 "C99=0 --mixing-rev 1.5 --tol-abs-vstar 1e-3 --tracer-start-rev 0.1 -o " +
+                                 "C99=0 --mixing-rev 1.5 --tol-abs-vstar 1e-3 --tracer-start-rev 0.1 --box-mm 0.8 --cached-only "
+                                 "--viscosity-Pa-s 0.3 -o " +
                                  tmp.path().string());
   EXPECT_NE(parsed.output.find("\"C99\" is not in the catalog"), std::string::npos) << parsed.output;
 }
