@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Test (ctest bench.stability_classes): the stability map classes three cells whose outcome is known, through
 # the real `tsesim sph`: a resolved drag flow with back-flow (stable, within the tolerance of the exact mean
-# velocity), a force far past back-flow at c = 1 m/s (the guard's Mach limit: v -> 2.25 m/s > 0.5 c), and a
-# time step beyond the limits (refused at input).
+# velocity), a force far past back-flow at c = 1 m/s (the guard's Mach limit: v -> 2.25 m/s > 0.5 c), a
+# time step beyond the limits (refused at input), and two runs that end off the exact answer and say why: back-flow
+# in a gap of 2 dx (unresolved) and a drag flow with p_bg = 1000 Pa that has not settled after one viscous time.
 # Usage: bench/check_stability_classes.sh BUILD_DIR
 set -euo pipefail
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -33,4 +34,6 @@ expect() {
 expect stable 8 1 0 3 1
 expect guard 8 1 0 300 1
 expect refused 8 1 0 3 1.5
+expect warned 2 1 0 3 1
+expect warned 8 1 1000 0 1
 exit $status

@@ -5,8 +5,10 @@
 #   stable   exit 0 with a finite state and the exact mean velocity U/2 (1 - k) within STABILITY_TOLERANCE
 #   guard    exit 3, stopped by the stability guard; its diagnosis is kept
 #   refused  exit 2, the input check refuses the cell (a step beyond the limits, a gap that holds no particle)
+#   warned   exit 0 off the exact answer, with a warning that says why (run.json results.warnings: an unresolved
+#            gap, a flow that had not settled; sph/scene/scene_checks.hpp)
 # and anything else is a failure of the suite: a non-finite result, a hang (no exit within the time limit),
-# a crash, or garbage (exit 0 but the mean velocity off the exact answer by more than the tolerance).
+# a crash, or garbage (exit 0, no warning, but the mean velocity off the exact answer by more than the tolerance).
 
 # Four times the 2.5 % error of the validated 8-across Poiseuille mean: a resolved gap meets it with margin,
 # so a completed run beyond it is not an answer.
@@ -69,7 +71,13 @@ stability_cell() {
       awk -v e="$err" -v t=$STABILITY_TOLERANCE 'BEGIN { exit !(e <= t) }'; then
       class=stable
     else
-      class=garbage diag="completed without a warning; mean velocity $vz m/s against the exact $exact m/s"
+      local warning
+      warning=$(json_get "$r" /results/warnings/0)
+      if [ "$warning" != null ]; then
+        class=warned diag="mean velocity $vz m/s against the exact $exact m/s; warned: $(tr ',' ';' <<<"$warning")"
+      else
+        class=garbage diag="completed without a warning; mean velocity $vz m/s against the exact $exact m/s"
+      fi
     fi
     ;;
   2) class=refused ;;
@@ -78,7 +86,7 @@ stability_cell() {
   *) class=crash diag="exit $rc: $diag" ;;  # a crash, or exit 0 without its run.json
   esac
   case $class in
-  stable | guard | refused) ;;
+  stable | guard | refused | warned) ;;
   *)
     mkdir -p "$OUT/stability/failed"
     cp "$dir/scene.json" "$OUT/stability/failed/gap${g}_c${c}_p${p}_k${k}_dt${d}.json"
@@ -99,12 +107,12 @@ stability_guard_kind() {
 # Counts of each class along one axis (CSV column `col`, named `name`).
 stability_margin_md() {
   local csv=$1 col=$2 name=$3
-  echo "| $name | stable | guard | refused | failures |"
-  echo "| --- | --- | --- | --- | --- |"
+  echo "| $name | stable | guard | refused | warned | failures |"
+  echo "| --- | --- | --- | --- | --- | --- |"
   awk -F, -v c="$col" 'NR > 1 { v = $c; if (!(v in seen)) { seen[v] = 1; order[++n] = v }
-                                if ($6 == "stable" || $6 == "guard" || $6 == "refused") cnt[v, $6]++; else cnt[v, "fail"]++ }
+                                if ($6 == "stable" || $6 == "guard" || $6 == "refused" || $6 == "warned") cnt[v, $6]++; else cnt[v, "fail"]++ }
                        END { for (i = 1; i <= n; ++i) { v = order[i]
-                               printf "| %s | %d | %d | %d | %d |\n", v, cnt[v, "stable"], cnt[v, "guard"], cnt[v, "refused"], cnt[v, "fail"] } }' "$csv"
+                               printf "| %s | %d | %d | %d | %d | %d |\n", v, cnt[v, "stable"], cnt[v, "guard"], cnt[v, "refused"], cnt[v, "warned"], cnt[v, "fail"] } }' "$csv"
 }
 
 # One panel per (p_bg, c): f/f0 across, gap up, the cell's class as a coloured square per time-step factor.
@@ -118,7 +126,7 @@ stability_plot() {
     gp_header "$stem" | sed 's/size 1000,700/size 1400,900/'
     cat <<EOF
 set key off
-set multiplot layout $(wc -w <<<"$PRESSURES"),$(wc -w <<<"$SPEEDS") title 'green stable, orange guard stop, grey refused, red failure; left to right in a cell: time-step factor $FACTORS'
+set multiplot layout $(wc -w <<<"$PRESSURES"),$(wc -w <<<"$SPEEDS") title 'green stable, orange guard stop, grey refused, olive warned, red failure; left to right in a cell: time-step factor $FACTORS'
 set logscale y 2
 set xlabel 'k = f/f0'
 set ylabel 'gap / dx'
@@ -127,7 +135,7 @@ set xrange [-0.5:$((i - 1)).5]
 set yrange [0.35:$(awk -v g="${GAPS##* }" 'BEGIN { print g * 1.4 }')]
 kx(k) = ${kx}1/0
 dx(d) = ${dx}1/0
-col(s) = s eq 'stable' ? 0x2ca02c : s eq 'guard' ? 0xff7f0e : s eq 'refused' ? 0x999999 : 0xd62728
+col(s) = s eq 'stable' ? 0x2ca02c : s eq 'guard' ? 0xff7f0e : s eq 'refused' ? 0x999999 : s eq 'warned' ? 0xbcbd22 : 0xd62728
 EOF
     for p in $PRESSURES; do
       for c in $SPEEDS; do
@@ -185,11 +193,12 @@ back-flow at the fixed wall from k = 1/3), each cell runs one viscous time of th
 \`tsesim sph\`. Axes: gap/dx $GAPS; c $SPEEDS m/s; p_bg $PRESSURES Pa; k $FORCES; time-step factor
 $FACTORS; plus two cells the input check must refuse (factor 1.5; a gap of 0.5 dx). Stable means exit 0, a finite
 state and the exact mean velocity U/2 (1 - k) within $(awk -v t=$STABILITY_TOLERANCE 'BEGIN { print 100 * t }') % of max(|exact|, U/2); exit 3 with a diagnosis is
-a guard stop; exit 2 a refusal; anything else (non-finite, hang, crash, a completed run off the exact answer) is a
-failure of the suite. Every cell with its diagnosis: \`stability.csv\`; picture: \`stability_map.png\`. Load average
+a guard stop; exit 2 a refusal; a completed run off the exact answer that says why in a warning (an unresolved gap,
+a flow that had not settled; \`sph/scene/scene_checks.hpp\`) is warned; anything else (non-finite, hang, crash, a
+completed run off the exact answer without a warning: garbage) is a failure of the suite. Every cell with its diagnosis: \`stability.csv\`; picture: \`stability_map.png\`. Load average
 at the start: $load; section time $(elapsed_s "$t0") s.
 
-$cells cells: $(stability_count "$csv" stable) stable, $(stability_count "$csv" guard) stopped by the guard ($(stability_guard_kind "$csv")), $(stability_count "$csv" refused) refused,
+$cells cells: $(stability_count "$csv" stable) stable, $(stability_count "$csv" guard) stopped by the guard ($(stability_guard_kind "$csv")), $(stability_count "$csv" refused) refused, $(stability_count "$csv" warned) warned,
 $(($(stability_count "$csv" nan) + $(stability_count "$csv" hang) + $(stability_count "$csv" crash) + $(stability_count "$csv" garbage))) failures (non-finite $(stability_count "$csv" nan), hang $(stability_count "$csv" hang), crash $(stability_count "$csv" crash), garbage $(stability_count "$csv" garbage)).
 
 EOF

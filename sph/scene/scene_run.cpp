@@ -11,6 +11,7 @@
 #include "common/errors.hpp"
 #include "common/progress.hpp"
 #include "sph/scene/particle_output.hpp"
+#include "sph/scene/scene_checks.hpp"
 
 namespace tsesim::sph {
 
@@ -82,6 +83,9 @@ RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder* folder, con
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome outcome;
   outcome.completed = true;
+  // Mean velocity at the outputs of the run's last kSteadyTail, and the last one before it, for the steadiness check.
+  std::vector<Vec3> tail{sim.mean_velocity()};
+  const double tail_from = (1.0 - kSteadyTail) * scene.duration;
   while (sim.steps() < total) {
     if (sim.any_rank(control.stop && control.stop->load()) || sim.steps() == control.stop_at_step) {
       checkpoint();
@@ -90,7 +94,11 @@ RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder* folder, con
     }
     sim.step();
     const long s = sim.steps();
-    if (s % k_out == 0 || s == total) series += row(sim);
+    if (s % k_out == 0 || s == total) {
+      series += row(sim);
+      if (sim.time() <= tail_from) tail.clear();
+      tail.push_back(sim.mean_velocity());
+    }
     if (scene.output.vtk && s % k_vtk == 0) write_vtk();
     if (k_ck > 0 && s % k_ck == 0 && s < total) checkpoint();
     progress.update(static_cast<double>(s));
@@ -130,6 +138,9 @@ RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder* folder, con
     walls.push_back({{"name", scene.setup.walls[w]->name()}, {"force_N", {f.x(), f.y(), f.z()}}, {"torque_Nm", sim.wall_torque(w)}});
   }
   outcome.results["walls"] = walls;
+  const auto warnings = outcome.completed ? scene_warnings(sim, tail) : std::vector<std::string>{};
+  for (const auto& w : warnings) spdlog::warn("{}", w);
+  outcome.results["warnings"] = warnings;
   return outcome;
 }
 
