@@ -6,21 +6,26 @@
 
 namespace tsesim::diag {
 
+TwoNearestWalls two_nearest_walls(const geometry::WallSet& walls, const geometry::Vec3& x, double t) {
+  TwoNearestWalls n{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  for (const auto& w : walls) {
+    const double d = w->sample(x, t).distance;
+    if (d < n.first) {
+      n.second = n.first;
+      n.first = d;
+    } else if (d < n.second) {
+      n.second = d;
+    }
+  }
+  return n;
+}
+
 WallProximityCensus wall_proximity_census(const sph::Particles& p, const geometry::WallSet& walls, double t,
                                           double reach, double spacing) {
   WallProximityCensus c;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const geometry::Vec3 x(p.x[i], p.y[i], p.z[i]);
-    double first = std::numeric_limits<double>::infinity(), second = first;
-    for (const auto& w : walls) {
-      const double d = w->sample(x, t).distance;
-      if (d < first) {
-        second = first;
-        first = d;
-      } else if (d < second) {
-        second = d;
-      }
-    }
+    const auto [first, second] = two_nearest_walls(walls, x, t);
     if (first < 0.25 * spacing) ++c.within_quarter_spacing;
     if (first < 0.5 * spacing) ++c.within_half_spacing;
     if (second >= reach) continue;

@@ -17,6 +17,12 @@ struct WallProximityCensus {
   std::size_t within_quarter_spacing = 0, within_half_spacing = 0;  // of their nearest wall
 };
 
+// The signed distances from x to its nearest and second-nearest wall [m] (infinity where there are fewer walls).
+struct TwoNearestWalls {
+  double first, second;
+};
+TwoNearestWalls two_nearest_walls(const geometry::WallSet& walls, const geometry::Vec3& x, double t);
+
 WallProximityCensus wall_proximity_census(const sph::Particles& p, const geometry::WallSet& walls, double t,
                                           double reach, double spacing);
 

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "sph/diagnostics/wall_proximity.hpp"
+
 namespace tsesim::sph {
 
 double narrowest_gap(const Simulation& sim) {
@@ -15,18 +17,8 @@ double narrowest_gap(const Simulation& sim) {
   if (walls.size() < 2) return gap;
   const double t = sim.time();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec3 x(p.x[i], p.y[i], p.z[i]);
-    double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
-    for (const auto& w : walls) {
-      const double d = w->sample(x, t).distance;
-      if (d < d1) {
-        d2 = d1;
-        d1 = d;
-      } else if (d < d2) {
-        d2 = d;
-      }
-    }
-    gap = std::min(gap, d1 + d2);
+    const auto [first, second] = diag::two_nearest_walls(walls, Vec3(p.x[i], p.y[i], p.z[i]), t);
+    gap = std::min(gap, first + second);
   }
   return gap;
 }
