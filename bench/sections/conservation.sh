@@ -5,15 +5,30 @@
 #   drag_k0, drag_k3  the stability map's drag flow at 8 dx, without a body force and with back-flow (k = 3); a
 #                  revolution is the top wall moving one periodic length
 #   taylor_couette configs/scenes/taylor_couette_long.json, inner cylinder at Mach 0.1
+#   NAME_delta     NAME with the element runs' numerics: delta-SPH (delta = 0.1) and p_bg = 0.0125 rho c^2, the
+#                  p_bg/(rho c^2) of the NANO16 and MICRO27 libraries; the runs without them show what they buy
 
 # A tenth of the guard's local limit |rho/rho0 - 1| <= 0.1: a mean drift beyond it is no local fluctuation but
 # a change of the whole fluid's pressure scale.
 CONSERVATION_DRIFT_LIMIT=0.01
 CONSERVATION_ANSWER_TOLERANCE=0.10  # as the stability map
+# The numerics of the shipped libraries' element runs (README "Status"): --density-diffusion 0.1, and p_bg 5,000 Pa
+# at rho 1000 kg/m3 and c 20 m/s.
+ELEMENT_DENSITY_DIFFUSION=0.1
+ELEMENT_PBG_OVER_RHO_C2=0.0125
 
 # Scene of one long run, written to stdout; its revolution period [s] and exact answer go into variables.
 conservation_scene() {
   local name=$1 revs=$2
+  if [[ $name == *_delta ]]; then
+    conservation_scene "${name%_delta}" "$revs" >"$OUT/conservation/$name.base.json"
+    local rho c
+    { read -r rho; read -r c; } < <(json_get "$OUT/conservation/$name.base.json" /fluid/density_kg_m3 /fluid/sound_speed_m_s)
+    json_set "$OUT/conservation/$name.base.json" "/numerics/density_diffusion_delta=$ELEMENT_DENSITY_DIFFUSION" \
+      "/fluid/background_pressure_Pa=$(calc "$ELEMENT_PBG_OVER_RHO_C2 * $rho * $c^2")"
+    rm -f "$OUT/conservation/$name.base.json"
+    return
+  fi
   case $name in
   drag_k*)
     # Gap 8 dx, k from the name, `revs` wall periods L_z / U.
@@ -45,7 +60,7 @@ conservation_scene() {
 conservation_answer() {
   case $1 in
   drag_k*) json_get "$2" /mean_velocity_m_s/2 ;;
-  taylor_couette) calc "-($(json_get "$2" /torque_last_tenth_Nm/inner))" ;;
+  taylor_couette*) calc "-($(json_get "$2" /torque_last_tenth_Nm/inner))" ;;
   esac
 }
 
@@ -83,7 +98,7 @@ conservation_run() {
   echo "$PERIOD_S" >"$dir/$name.period"
 }
 
-CONSERVATION_RUNS="drag_k0 drag_k3 taylor_couette"
+CONSERVATION_RUNS="drag_k0 drag_k3 drag_k3_delta taylor_couette taylor_couette_delta"
 
 conservation_plot() {
   local stem=conservation name sep="plot" period lc=0
@@ -127,7 +142,8 @@ section_conservation() {
 \`bench_conservation SCENE SERIES.csv\` over $revs revolutions of the moving wall. drag_k0, drag_k3: the stability
 map's scene at a gap of 8 dx, c = 1 m/s, without a body force and with back-flow (k = 3), a revolution being the top
 wall moving one periodic length (0.08 s). Taylor-Couette: \`configs/scenes/taylor_couette_long.json\` (gap 6 dx on a Cartesian lattice, inner
-cylinder at 0.1 m/s, Mach 0.1). Checked: no particle leaves the fluid or turns non-finite (mass is n m, exactly
+cylinder at 0.1 m/s, Mach 0.1). The runs named \`_delta\` have the element runs' numerics: delta-SPH (delta =
+$ELEMENT_DENSITY_DIFFUSION) and p_bg = $ELEMENT_PBG_OVER_RHO_C2 rho c^2, as the shipped libraries. Checked: no particle leaves the fluid or turns non-finite (mass is n m, exactly
 conserved while that holds), |mean rho/rho0 - 1| <= $CONSERVATION_DRIFT_LIMIT, and for a completed run the answer within
 $(awk -v t=$CONSERVATION_ANSWER_TOLERANCE 'BEGIN { print 100 * t }') % of the exact one. A guard stop is reported
 with its diagnosis. Series: \`conservation/<run>_series.csv\`; plot: \`conservation.png\`. Load average at the start:

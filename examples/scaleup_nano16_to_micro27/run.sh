@@ -1,14 +1,13 @@
 #!/usr/bin/env bash
-# Reruns every table and figure of this example's README into out/example-scaleup/. Until the calibrated
-# libraries configs/library/{nano16,micro27}.json ship, it uses the MADE-UP test libraries: the numbers then
-# exercise the method and are not results. Override with NANO16_LIBRARY=... MICRO27_LIBRARY=...; TSESIM=...
+# Reruns every table and figure of this example's README into out/example-scaleup/ (or $OUT), from the shipped
+# libraries configs/library/{nano16,micro27}.json. NANO16_LIBRARY=... MICRO27_LIBRARY=... pick others; TSESIM=...
 # picks the program (default ./build/tsesim).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 tsesim=${TSESIM:-./build/tsesim}
-nano=${NANO16_LIBRARY:-tests/onedmodel/data/test_library.json}
-micro=${MICRO27_LIBRARY:-tests/scaleup/data/micro27_test_library.json}
-out=out/example-scaleup
+nano=${NANO16_LIBRARY:-configs/library/nano16.json}
+micro=${MICRO27_LIBRARY:-configs/library/micro27.json}
+out=${OUT:-out/example-scaleup}
 libs=(--library-from "$nano" --library-to "$micro")
 
 "$tsesim" compare "${libs[@]}" -o "$out/compare"

@@ -13,11 +13,8 @@ struct CommandResult {
   std::string output;  // what `redirect` sends to the pipe
 };
 
-// `redirect` picks the captured streams: "2>&1" both, "2>/dev/null" stdout only, "2>&1 >/dev/null" stderr only.
-// `env` is put before the program, as `NAME=VALUE ...` for the shell.
-inline CommandResult run_tsesim_with(const std::string& env, const std::string& args,
-                                     const std::string& redirect = "2>&1") {
-  const std::string cmd = env + " " + std::string(TSESIM_BINARY) + " " + args + " " + redirect;
+// Runs a shell command line and captures what it writes to the pipe.
+inline CommandResult run_command(const std::string& cmd) {
   CommandResult r{-1, ""};
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -26,6 +23,13 @@ inline CommandResult run_tsesim_with(const std::string& env, const std::string& 
   const int status = pclose(pipe);
   if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
   return r;
+}
+
+// `redirect` picks the captured streams: "2>&1" both, "2>/dev/null" stdout only, "2>&1 >/dev/null" stderr only.
+// `env` is put before the program, as `NAME=VALUE ...` for the shell.
+inline CommandResult run_tsesim_with(const std::string& env, const std::string& args,
+                                     const std::string& redirect = "2>&1") {
+  return run_command(env + " " + std::string(TSESIM_BINARY) + " " + args + " " + redirect);
 }
 
 inline CommandResult run_tsesim(const std::string& args, const std::string& redirect = "2>&1") {

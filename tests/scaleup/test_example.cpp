@@ -1,0 +1,48 @@
+// The worked example of examples/scaleup_nano16_to_micro27/ end to end on the shipped libraries: its script
+// runs, writes what its README shows, and the proposal it reruns gives the proposal's numbers.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_tsesim.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+TEST(ScaleupExample, TheWorkedExampleRunsOnTheShippedLibraries) {
+  const fs::path src(TSESIM_SOURCE_DIR);
+  for (const char* lib : {"configs/library/nano16.json", "configs/library/micro27.json"})
+    ASSERT_TRUE(fs::exists(src / lib)) << lib << " ships, and the example uses it";
+  const fs::path out = fs::temp_directory_path() / "tsesim_example_scaleup";
+  fs::remove_all(out);
+  const auto r = tsesim::testing::run_command("TSESIM=" + std::string(TSESIM_BINARY) + " OUT=" + out.string() +
+                                              " bash " + (src / "examples/scaleup_nano16_to_micro27/run.sh").string() +
+                                              " 2>&1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"compare/equivalents.md", "compare/pressure.gp", "compare/power.gp", "derived/proposals.md",
+                        "derived/mapping.csv", "derived/profiles.gp", "given/proposals.md", "rerun-equal_sme/summary.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+
+  // The derived proposal names the shipped libraries, and its equal_sme rerun (README step 4) gives the NANO16 SME.
+  const auto derived = read_json(out / "derived/run.json");
+  EXPECT_EQ(derived["inputs"]["library_to"], "configs/library/micro27.json");
+  const auto cols = derived["results"]["columns"];
+  ASSERT_EQ(cols[3]["label"], "equal_sme");
+  const double sme_process = cols[0]["values"]["sme_kJ_per_kg"].get<double>();
+  const auto rerun = read_json(out / "rerun-equal_sme/summary.json");
+  EXPECT_NEAR(rerun["specific_energy_kJ_per_kg"].get<double>() / sme_process, 1.0, 1e-6);
+  EXPECT_NEAR(rerun["rtd"]["mean_s"].get<double>() / cols[3]["values"]["mean_residence_s"].get<double>(), 1.0, 1e-9);
+  fs::remove_all(out);
+}
+
+}  // namespace
