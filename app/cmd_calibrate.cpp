@@ -44,6 +44,11 @@ class CalibrateCommand : public Command {
                                             "by mirror symmetry (default: the machine's whole catalog)")
         ->delimiter(',');
     sub.add_option("--cache", cache_, "Folder of finished runs (default configs/library/runs/<machine>)");
+    sub.add_option("--checkpoint-min", checkpoint_min_,
+                   "A run writes a checkpoint every this many minutes of wall time into <cache>/partial/, and a "
+                   "later campaign with the same request resumes it; 0: none")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     sub.add_option("--output", output_, "Library file (default configs/library/<machine>.json)");
     sub.add_option("-o,--plots-dir", plots_, "Folder for plots and run.json (default out/calibrate-<machine>)");
     dx_opt_ = sub.add_option("--dx-mm", dx_mm_, "Particle spacing [mm]")->check(CLI::PositiveNumber);
@@ -190,7 +195,8 @@ class CalibrateCommand : public Command {
     control.mixing_revolutions = mixing_rev_;
     control.tracer_start_revolutions = tracer_start_rev_;
     control.box_m = box_mm_ * 1e-3;
-    calib::ElementPointRunner runner(setups, control);
+    calib::ElementPointRunner runner(setups, control,
+                                     {checkpoint_min_ > 0 ? cache_dir / "partial" : fs::path(), 60.0 * checkpoint_min_});
     calib::RankLayout ranks{mpi_rank(), mpi_size(), allgather_strings};
     calib::PlanRule rule;
     rule.points = points_;
@@ -342,6 +348,7 @@ class CalibrateCommand : public Command {
   double mixing_rev_ = sph::ElementRunControl{}.mixing_revolutions;
   double tracer_start_rev_ = sph::ElementRunControl{}.tracer_start_revolutions;
   double box_mm_ = sph::ElementRunControl{}.box_m * 1e3;
+  double checkpoint_min_ = 10.0;
   int points_ = 4;
   double overshoot_ = calib::PlanRule{}.overshoot;
   int extra_points_ = calib::PlanRule{}.extra_points;

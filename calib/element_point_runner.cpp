@@ -1,10 +1,15 @@
 #include "calib/element_point_runner.hpp"
 
+#include <filesystem>
+
 #include <spdlog/spdlog.h>
 
+#include "calib/run_cache.hpp"
 #include "sph/scene/element_report.hpp"
 
 namespace tsesim::calib {
+
+namespace fs = std::filesystem;
 
 nlohmann::json control_json(const sph::ElementRunControl& c) {
   nlohmann::json j{{"max_revolutions", c.max_revolutions},
@@ -24,8 +29,9 @@ nlohmann::json control_json(const sph::ElementRunControl& c) {
   return j;
 }
 
-ElementPointRunner::ElementPointRunner(std::vector<ElementRunSetup> elements, sph::ElementRunControl control)
-    : elements_(std::move(elements)), control_(control) {}
+ElementPointRunner::ElementPointRunner(std::vector<ElementRunSetup> elements, sph::ElementRunControl control,
+                                       PointCheckpoints checkpoints)
+    : elements_(std::move(elements)), control_(control), checkpoints_(std::move(checkpoints)) {}
 
 ElementPointRunner::Point& ElementPointRunner::point(std::size_t task, double fz, bool mixing, bool packed) {
   if (last_ && last_->task == task && last_->fz == fz && last_->mixing == mixing && (last_->packed || !packed))
@@ -58,8 +64,25 @@ nlohmann::json ElementPointRunner::run(std::size_t task, double fz, bool mixing)
   sph::Simulation sim(p.scene.setup);
   spdlog::debug("{} f_z = {:g}: {} particles, dx = {:.4g} mm, dt = {:.3g} s", e.element, fz, sim.particles().size(),
                 p.scene.dx * 1e3, sim.dt());
-  const auto r = sph::run_element(sim, p.scene, e.geometry, p.options, p.control);
-  return sph::element_run_summary(e.element, p.scene, sim, p.options, p.control, r);
+  sph::ElementCheckpointing ck;
+  if (!checkpoints_.root.empty()) {
+    ck.dir = checkpoints_.root / fs::path(RunCache(checkpoints_.root).file_name(inputs(task, fz, mixing))).stem();
+    ck.interval_wall_s = checkpoints_.interval_s;
+  }
+  // A run that ends, finished or stopped by the guard, leaves no checkpoint: resumed, a guard stop would only
+  // repeat itself.
+  const auto forget = [&] {
+    if (!ck.dir.empty()) fs::remove_all(ck.dir);
+  };
+  try {
+    const auto r = sph::run_element(sim, p.scene, e.geometry, p.options, p.control, {}, ck);
+    auto summary = sph::element_run_summary(e.element, p.scene, sim, p.options, p.control, r);
+    forget();
+    return summary;
+  } catch (...) {
+    forget();
+    throw;
+  }
 }
 
 PointRunner ElementPointRunner::runner() {

@@ -2,6 +2,7 @@
 // The campaign's PointRunner for real SPH element runs (sph/scene): one scene per point, built once for both the
 // cache lookup and the run. Characteristic runs simulate the element's shortest period; mixing runs the whole
 // element at f_z = 0 with tracers, as `tsesim element --mixing` does.
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,9 +24,18 @@ struct ElementRunSetup {
 // a field added to ElementRunControl belongs here too, or a cached run could answer a request it does not match.
 nlohmann::json control_json(const sph::ElementRunControl& c);
 
+// Where a run writes its checkpoints (sph/scene/element_run_checkpoint.hpp): <root>/<its cache file's stem>/, every
+// `interval_s` of wall time, removed once the run has finished. A run whose folder is there resumes from it, so a
+// campaign killed mid-run loses at most one interval of that run. An empty root writes none.
+struct PointCheckpoints {
+  std::filesystem::path root;
+  double interval_s = 600.0;
+};
+
 class ElementPointRunner {
  public:
-  ElementPointRunner(std::vector<ElementRunSetup> elements, sph::ElementRunControl control);
+  ElementPointRunner(std::vector<ElementRunSetup> elements, sph::ElementRunControl control,
+                     PointCheckpoints checkpoints = {});
   nlohmann::json inputs(std::size_t task, double fz, bool mixing);
   nlohmann::json run(std::size_t task, double fz, bool mixing);
   // Bound to this object, which must outlive it.
@@ -45,6 +55,7 @@ class ElementPointRunner {
 
   std::vector<ElementRunSetup> elements_;
   sph::ElementRunControl control_;
+  PointCheckpoints checkpoints_;
   std::optional<Point> last_;  // the scene of the last point asked about
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -99,6 +100,13 @@ void TracerSnapshotter::sample(const sph::Particles& p, double N, double t) {
     taken_.push_back(take_snapshot(p, slabs_, wanted_[next_], N, t));
     ++next_;
   }
+}
+
+void TracerSnapshotter::resume(std::vector<TracerSnapshot> taken) {
+  if (taken.size() > wanted_.size()) throw std::logic_error("TracerSnapshotter::resume: more snapshots than wanted");
+  taken_ = std::move(taken);
+  next_ = taken_.size();
+  for (auto& s : taken_) s.slabs = slabs_;
 }
 
 std::string snapshot_tag(const TracerSnapshot& s) { return fmt::format("N{:g}", s.N_wanted); }

@@ -46,6 +46,8 @@ class TracerSnapshotter {
   TracerSnapshotter(std::vector<double> wanted_N, SnapshotSlabs slabs, double sample_interval_N);
   void sample(const sph::Particles& p, double N, double t);
   const std::vector<TracerSnapshot>& snapshots() const { return taken_; }
+  // Continues a resumed run that had taken these (the first of the wanted N, in order).
+  void resume(std::vector<TracerSnapshot> taken);
 
  private:
   std::vector<double> wanted_;

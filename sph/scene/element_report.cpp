@@ -45,6 +45,7 @@ nlohmann::json element_run_summary(const std::string& element, const ElementScen
   summary["revolutions"] = r.revolutions;
   summary["wall_time_s"] = r.wall_seconds;
   summary["stop_reason"] = r.stop_reason;
+  if (r.resumed) summary["resumed_from_checkpoint"] = true;  // its wall time is the sum of its parts
   summary["relaxation_time_s"] = r.clock.relaxation;
   summary["averaging_window_s"] = r.clock.window;
   summary["max_density_deviation"] = r.max_density_deviation;

@@ -14,6 +14,7 @@
 #include "sph/diagnostics/pressure_census.hpp"
 #include "sph/diagnostics/wall_proximity.hpp"
 #include "sph/diagnostics/tracers.hpp"
+#include "sph/scene/element_run_checkpoint.hpp"
 
 namespace tsesim::sph {
 
@@ -91,18 +92,33 @@ RunClock run_clock(const geometry::ElementGeometry& g, const ElementRunOptions& 
 }
 
 ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const geometry::ElementGeometry& g,
-                             const ElementRunOptions& o, const ElementRunControl& c, const StepObserver& observer) {
-  ElementRunResult r;
+                             const ElementRunOptions& o, const ElementRunControl& c, const StepObserver& observer,
+                             const ElementCheckpointing& checkpoints) {
   const auto& m = g.machine();
   const diag::Scales scales{o.viscosity, o.speed_rps, m.barrel_bore, scene.cell_length};
-  r.dp_star = diag::pressure_star(diag::pressure_rise(scene.cell_length, o.density, o.fz), scales);
-  r.clock = run_clock(g, o, c);
-  const double window = r.clock.window, sample_dt = r.clock.sample;
+  const RunClock clock = run_clock(g, o, c);
+  const double window = clock.window, sample_dt = clock.sample;
   const double rev_time = 1.0 / o.speed_rps;
-  const double t_min = std::max(c.min_revolutions * rev_time, c.min_relaxation_times * r.clock.relaxation);
+  const double t_min = std::max(c.min_revolutions * rev_time, c.min_relaxation_times * clock.relaxation);
 
-  const double t_limit_flow = c.max_revolutions * rev_time;
-  double t_end = t_limit_flow;
+  ElementRunProgress run;
+  run.next_sample = sample_dt;
+  run.next_check = window;
+  run.t_end = c.max_revolutions * rev_time;
+  bool resumed = false;
+  if (!checkpoints.dir.empty()) {
+    if (auto saved = load_element_run(checkpoints.dir, sim)) {
+      run = std::move(*saved);
+      resumed = true;
+      spdlog::info("element {}: resumed from {} at {:.4g} rev", g.element().name, checkpoints.dir.string(),
+                   sim.time() * o.speed_rps);
+    }
+  }
+  ElementRunResult& r = run.result;
+  r.resumed = resumed;
+  r.dp_star = diag::pressure_star(diag::pressure_rise(scene.cell_length, o.density, o.fz), scales);
+  r.clock = clock;
+
   Progress progress(fmt::format("element {}", g.element().name), c.mixing ? c.tracer_start_revolutions + c.mixing_revolutions
                                                                           : c.max_revolutions,
                     "rev");
@@ -113,11 +129,10 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   diag::TracerSnapshotter snapshots(c.snapshot_revolutions,
                                     {{0.5 * scene.cell_length, scene.dx, scene.cell_length}, {0.0, scene.dx, 0.0}},
                                     1.0 / c.segregation_samples_per_revolution);
-  std::vector<double> density_deviation;
-  bool tracers_set = false, flow_converged = false;
-  double next_sample = sample_dt, next_check = window, next_seg = 0.0;
+  snapshots.resume(std::move(run.snapshots));
 
   const auto t0 = std::chrono::steady_clock::now();
+  auto last_checkpoint = t0;
   const double pairs0 = sim.pair_interactions(), psteps0 = sim.particle_steps();
   // The observer's output time is kept out of the rates, so they stay comparable with runs that write nothing.
   double observer_seconds = 0.0;
@@ -127,6 +142,17 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
     observer(sim);
     observer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - o0).count();
   };
+  const auto seconds_since = [](std::chrono::steady_clock::time_point a) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+  };
+  const auto save = [&] {
+    run.snapshots = snapshots.snapshots();
+    const double before = run.wall_seconds;
+    run.wall_seconds += seconds_since(t0);
+    save_element_run(checkpoints.dir, sim, run);
+    run.wall_seconds = before;
+    last_checkpoint = std::chrono::steady_clock::now();
+  };
   // The particle count that a layer of half a spacing at the walls holds when it is as full as the bulk.
   const double half_layer_particles =
       spdlog::should_log(spdlog::level::debug)
@@ -134,12 +160,13 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
                 static_cast<double>(sim.particles().size()) / (scene.free_area * scene.cell_length)
           : 0.0;
   observe();
-  while (sim.time() < t_end) {
+  while (sim.time() < run.t_end) {
+    if (!checkpoints.dir.empty() && seconds_since(last_checkpoint) >= checkpoints.interval_wall_s) save();
     sim.step();
     observe();
     const double t = sim.time();
-    if (t >= next_sample) {
-      next_sample += sample_dt;
+    if (t >= run.next_sample) {
+      run.next_sample += sample_dt;
       r.t.push_back(t);
       r.v_star.push_back(diag::throughput_star(scene.free_area * sim.mean_velocity().z(), scales));
       r.p_star.push_back(diag::power_star(screw_power(sim), scales));
@@ -147,7 +174,7 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
           screw_power(sim, [&](std::size_t k) { return sim.wall_torque_parts(k).viscous; }), scales));
       r.p_star_background.push_back(diag::power_star(
           screw_power(sim, [&](std::size_t k) { return sim.wall_torque_parts(k).background; }), scales));
-      density_deviation.push_back(sim.max_density_deviation());
+      run.density_deviation.push_back(sim.max_density_deviation());
       if (spdlog::should_log(spdlog::level::debug)) {
         // Particles faster than twice the tip speed show the near-wall noise long before the density does.
         const double tip = std::numbers::pi * m.barrel_bore * o.speed_rps;
@@ -158,7 +185,7 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
                       "max |rho/rho0 - 1| = {:.4f}, max |v| = {:.3g} tip speeds; {} particles above 2, at {:.2f} dx "
                       "from a wall, |v_n| {:.3g} |v_t| {:.3g} tip speeds; median p {:.0f} Pa, {} particles at p < 0",
                       t, sim.steps(), r.v_star.back(), r.p_star.back(), r.p_star_viscous.back(),
-                      r.p_star_background.back(), density_deviation.back(), fast.max_speed / tip, fast.count,
+                      r.p_star_background.back(), run.density_deviation.back(), fast.max_speed / tip, fast.count,
                       fast.mean_wall_distance / scene.dx, fast.mean_normal_speed / tip,
                       fast.mean_tangential_speed / tip, pressure.median, pressure.negative);
         spdlog::debug("  near the walls: {} particles within h of two (clearance {:.2f} dx); {} and {} within dx/4 "
@@ -167,31 +194,31 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
                       near.within_half_spacing, static_cast<double>(near.within_half_spacing) / half_layer_particles);
       }
     }
-    if (!flow_converged && t >= next_check) {
-      next_check += window;
+    if (!run.flow_converged && t >= run.next_check) {
+      run.next_check += window;
       r.v = diag::analyse_series(r.t, r.v_star, window, c.tolerance);
       diag::Tolerance pt = c.tolerance;
       pt.absolute = 0.0;
       r.p = diag::analyse_series(r.t, r.p_star, window, pt);
       if (t >= t_min && r.v.converged && r.p.converged && r.v.startup.settled &&
           r.p.startup.settled) {
-        flow_converged = true;
+        run.flow_converged = true;
         if (!c.mixing) {
           r.stop_reason = "averages converged";
           break;
         }
       }
     }
-    if (c.mixing && !tracers_set && t >= c.tracer_start_revolutions * rev_time &&
-        (flow_converged || t >= 2.0 * c.tracer_start_revolutions * rev_time)) {
+    if (c.mixing && !run.tracers_set && t >= c.tracer_start_revolutions * rev_time &&
+        (run.flow_converged || t >= 2.0 * c.tracer_start_revolutions * rev_time)) {
       set_tracers(sim, scene, g);
-      tracers_set = true;
+      run.tracers_set = true;
       r.mixing.tracer_time = t;
-      next_seg = t;
-      t_end = t + c.mixing_revolutions * rev_time;
+      run.next_seg = t;
+      run.t_end = t + c.mixing_revolutions * rev_time;
     }
-    if (tracers_set && t >= next_seg) {
-      next_seg += seg_dt;
+    if (run.tracers_set && t >= run.next_seg) {
+      run.next_seg += seg_dt;
       const auto s = sampler.sample(sim);
       r.mixing.N.push_back((t - r.mixing.tracer_time) * o.speed_rps);
       for (int k = 0; k < 3; ++k) r.mixing.S[k].push_back(s[k].S);
@@ -219,15 +246,17 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
       r.mixing.fits[k] = diag::fit_segregation_decay(r.mixing.N, r.mixing.S[k], fo);
     }
   }
-  for (std::size_t i = r.v.startup.index; i < density_deviation.size(); ++i)
-    r.max_density_deviation = std::max(r.max_density_deviation, density_deviation[i]);
+  for (std::size_t i = r.v.startup.index; i < run.density_deviation.size(); ++i)
+    r.max_density_deviation = std::max(r.max_density_deviation, run.density_deviation[i]);
   r.steps = sim.steps();
   r.revolutions = sim.time() * o.speed_rps;
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double compute_seconds = r.wall_seconds - observer_seconds;
+  const double this_part = seconds_since(t0);
+  r.wall_seconds = run.wall_seconds + this_part;
+  // The rates are those of this part of a resumed run: the counters are, and so is its time.
+  const double compute_seconds = this_part - observer_seconds;
   r.particle_steps_per_s = (sim.particle_steps() - psteps0) / compute_seconds;
   r.pairs_per_s = (sim.pair_interactions() - pairs0) / compute_seconds;
-  return r;
+  return std::move(r);
 }
 
 }  // namespace tsesim::sph

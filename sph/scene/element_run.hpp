@@ -9,6 +9,7 @@
 // long against τ, not geometric periods. A kneading block's integrals V* and P* repeat after one stagger of turn,
 // stagger/(2π n), and are averaged over whole such periods.
 #include <array>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -73,6 +74,7 @@ struct ElementRunResult {
   double revolutions = 0.0, wall_seconds = 0.0;
   double particle_steps_per_s = 0.0, pairs_per_s = 0.0;
   std::string stop_reason;
+  bool resumed = false;      // continued from a checkpoint
   RunClock clock{};
   double max_density_deviation = 0.0;  // max |ρ/ρ0 − 1| over the samples after the start-up of V*
   MixingResult mixing;
@@ -81,8 +83,16 @@ struct ElementRunResult {
 // Called before the first step and after every step, for output that has to be written during the run.
 using StepObserver = std::function<void(const Simulation&)>;
 
+// Checkpoints of a run (element_run_checkpoint.hpp): written to `dir` every `interval_wall_s` of wall time, and
+// resumed from there when `dir` holds one, so a killed run loses at most one interval. They never change what the
+// run computes.
+struct ElementCheckpointing {
+  std::filesystem::path dir;  // empty: no checkpoints
+  double interval_wall_s = 600.0;
+};
+
 ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const geometry::ElementGeometry& g,
                              const ElementRunOptions& o, const ElementRunControl& c,
-                             const StepObserver& observer = {});
+                             const StepObserver& observer = {}, const ElementCheckpointing& checkpoints = {});
 
 }  // namespace tsesim::sph

@@ -1,0 +1,166 @@
+#include "sph/scene/element_run_checkpoint.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "common/errors.hpp"
+#include "common/output.hpp"
+
+namespace tsesim::sph {
+
+namespace {
+
+using nlohmann::json;
+constexpr const char* kSchema = "tsesim-element-run-progress/1";
+
+// JSON has no NaN (a segregation of a species absent from every box is one): it travels as null. Finite
+// doubles are written with the shortest digits that read back to the same bits.
+json numbers(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(std::isnan(x) ? json(nullptr) : json(x));
+  return a;
+}
+std::vector<double> numbers(const json& a) {
+  std::vector<double> v;
+  v.reserve(a.size());
+  for (const auto& x : a) v.push_back(x.is_null() ? std::numeric_limits<double>::quiet_NaN() : x.get<double>());
+  return v;
+}
+json number(double x) { return std::isnan(x) ? json(nullptr) : json(x); }
+double number(const json& x) { return x.is_null() ? std::numeric_limits<double>::quiet_NaN() : x.get<double>(); }
+
+json segregation_json(const diag::Segregation& s) {
+  const auto& b = s.boxes;
+  return {{"S", number(s.S)},
+          {"S_species", numbers(s.S_species)},
+          {"mean_concentration", numbers(s.mean_concentration)},
+          {"S_random", number(s.S_random)},
+          {"mean_count", number(s.mean_count)},
+          {"boxes", {b.total, b.accepted, b.empty, b.cut_by_wall, b.too_few, b.too_many}}};
+}
+diag::Segregation segregation_from(const json& j) {
+  diag::Segregation s;
+  s.S = number(j.at("S"));
+  s.S_species = numbers(j.at("S_species"));
+  s.mean_concentration = numbers(j.at("mean_concentration"));
+  s.S_random = number(j.at("S_random"));
+  s.mean_count = number(j.at("mean_count"));
+  const auto& b = j.at("boxes");
+  s.boxes = {b.at(0), b.at(1), b.at(2), b.at(3), b.at(4), b.at(5)};
+  return s;
+}
+
+json snapshot_json(const diag::TracerSnapshot& s) {
+  return {{"N_wanted", s.N_wanted}, {"N", s.N}, {"t", s.t},      {"x", s.x},
+          {"y", s.y},               {"z", s.z}, {"code", s.code}, {"slab", s.slab}};
+}
+diag::TracerSnapshot snapshot_from(const json& j) {
+  diag::TracerSnapshot s{};
+  s.N_wanted = j.at("N_wanted");
+  s.N = j.at("N");
+  s.t = j.at("t");
+  j.at("x").get_to(s.x);
+  j.at("y").get_to(s.y);
+  j.at("z").get_to(s.z);
+  j.at("code").get_to(s.code);
+  j.at("slab").get_to(s.slab);
+  return s;
+}
+
+json progress_json(const Simulation& sim, const ElementRunProgress& p) {
+  const auto& r = p.result;
+  const auto& m = r.mixing;
+  json j{{"schema", kSchema},
+         {"solver_step", sim.steps()},
+         {"t", r.t},
+         {"v_star", r.v_star},
+         {"p_star", r.p_star},
+         {"p_star_viscous", r.p_star_viscous},
+         {"p_star_background", r.p_star_background},
+         {"density_deviation", p.density_deviation},
+         {"tracers_set", p.tracers_set},
+         {"flow_converged", p.flow_converged},
+         {"next_sample", p.next_sample},
+         {"next_check", p.next_check},
+         {"next_seg", p.next_seg},
+         {"t_end", p.t_end},
+         {"wall_seconds", p.wall_seconds},
+         {"tracer_time", m.tracer_time},
+         {"N", m.N}};
+  for (std::size_t k = 0; k < m.S.size(); ++k) {
+    j["S"].push_back(numbers(m.S[k]));
+    j["last"].push_back(segregation_json(m.last[k]));
+  }
+  for (const auto& s : p.snapshots) j["snapshots"].push_back(snapshot_json(s));
+  return j;
+}
+
+ElementRunProgress progress_from(const json& j) {
+  ElementRunProgress p;
+  auto& r = p.result;
+  j.at("t").get_to(r.t);
+  j.at("v_star").get_to(r.v_star);
+  j.at("p_star").get_to(r.p_star);
+  j.at("p_star_viscous").get_to(r.p_star_viscous);
+  j.at("p_star_background").get_to(r.p_star_background);
+  j.at("density_deviation").get_to(p.density_deviation);
+  p.tracers_set = j.at("tracers_set");
+  p.flow_converged = j.at("flow_converged");
+  p.next_sample = j.at("next_sample");
+  p.next_check = j.at("next_check");
+  p.next_seg = j.at("next_seg");
+  p.t_end = j.at("t_end");
+  p.wall_seconds = j.at("wall_seconds");
+  r.mixing.tracer_time = j.at("tracer_time");
+  j.at("N").get_to(r.mixing.N);
+  for (std::size_t k = 0; k < r.mixing.S.size(); ++k) {
+    r.mixing.S[k] = numbers(j.at("S").at(k));
+    r.mixing.last[k] = segregation_from(j.at("last").at(k));
+  }
+  if (j.contains("snapshots"))
+    for (const auto& s : j.at("snapshots")) p.snapshots.push_back(snapshot_from(s));
+  return p;
+}
+
+}  // namespace
+
+void save_element_run(const std::filesystem::path& dir, const Simulation& sim, const ElementRunProgress& progress) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  // The solver's file is new for every checkpoint and the progress names it, written after it: a kill at any
+  // point leaves a progress file whose solver state is there. The older solver files go last.
+  const std::string solver = fmt::format("checkpoint-{}.bin", sim.steps());
+  sim.save_checkpoint(dir / solver);
+  json j = progress_json(sim, progress);
+  j["solver_file"] = solver;
+  write_file_atomic(dir / kElementRunProgressFile, j.dump());
+  for (const auto& f : fs::directory_iterator(dir)) {
+    const std::string name = f.path().filename().string();
+    if (name != solver && name.rfind("checkpoint-", 0) == 0 && f.path().extension() == ".bin") fs::remove(f.path());
+  }
+}
+
+std::optional<ElementRunProgress> load_element_run(const std::filesystem::path& dir, Simulation& sim) {
+  const auto file = dir / kElementRunProgressFile;
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  try {
+    std::ifstream in(file);
+    const json j = json::parse(in);
+    if (j.value("schema", "") != kSchema)
+      throw InputError(fmt::format("{}: expected an element-run progress file (schema {})", file.string(), kSchema));
+    const auto solver = dir / j.at("solver_file").get<std::string>();
+    sim.load_checkpoint(solver);
+    if (j.at("solver_step").get<long>() != sim.steps())
+      throw InputError(fmt::format("{}: written at solver step {}, but {} holds step {}", file.string(),
+                                   j.at("solver_step").get<long>(), solver.string(), sim.steps()));
+    return progress_from(j);
+  } catch (const json::exception& e) {
+    throw InputError(fmt::format("{}: not a readable element-run progress file ({})", file.string(), e.what()));
+  }
+}
+
+}  // namespace tsesim::sph

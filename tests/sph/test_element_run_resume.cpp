@@ -1,0 +1,120 @@
+// An element run killed mid-run and resumed from its last checkpoint (element_run_checkpoint.hpp) gives what the
+// uninterrupted run gives, bit for bit: its series, its tracers' segregation and snapshots, its steps. The kill
+// falls after the tracers are set, so the tracer labels, the segregation clock and a taken snapshot cross it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "common/errors.hpp"
+#include "sph/scene/element_run.hpp"
+#include "sph/scene/element_run_checkpoint.hpp"
+#include "sph/scene/element_scene.hpp"
+
+namespace tsesim::sph {
+namespace {
+
+namespace fs = std::filesystem;
+
+const geometry::ElementGeometry& wide_c15() {
+  static const auto g =
+      geometry::ElementGeometry::load(std::string(TSESIM_SOURCE_DIR) + "/tests/sph/data/wide_C15.json");
+  return g;
+}
+
+// A mixing run of the wide C15 over its whole length, short enough for a test: tracers set at 0.002 rev (about
+// 100 steps), segregation sampled every 0.00025 rev, snapshots at N = 0 and 0.0015.
+struct Case {
+  ElementRunOptions o;
+  ElementRunControl c;
+  ElementScene scene;
+  Case() : o(options()), c(control()), scene(make_element_scene(wide_c15(), o)) {}
+  static ElementRunOptions options() {
+    ElementRunOptions o;
+    o.dx = 0.5e-3;
+    o.packing_steps = 100;
+    o.cell_length = wide_c15().derived().length;
+    return o;
+  }
+  static ElementRunControl control() {
+    ElementRunControl c;
+    c.mixing = true;
+    c.tracer_start_revolutions = 0.001;
+    c.mixing_revolutions = 0.002;
+    c.box_m = 1.5e-3;
+    c.segregation_samples_per_revolution = 4000;
+    c.snapshot_revolutions = {0.0, 0.0015};
+    return c;
+  }
+};
+
+TEST(ElementRunResume, AKilledAndResumedRunEqualsTheUninterruptedOneBitForBit) {
+  Case k;
+  Simulation whole_sim(k.scene.setup);
+  const ElementRunResult whole = run_element(whole_sim, k.scene, wide_c15(), k.o, k.c);
+  ASSERT_GE(whole.mixing.N.size(), 5u);
+  ASSERT_EQ(whole.mixing.snapshots.size(), 2u);
+  const long kill_step = whole.steps * 2 / 3;
+  ASSERT_GT(kill_step * whole_sim.dt(), whole.mixing.tracer_time) << "the kill must fall after the tracers are set";
+
+  const fs::path dir = fs::temp_directory_path() / "tsesim_test_element_resume";
+  fs::remove_all(dir);
+  // A checkpoint before every step, and a kill (an exception out of the observer) after step `kill_step`.
+  struct Killed {};
+  Simulation first_sim(k.scene.setup);
+  const auto kill_at = [&](const Simulation& s) {
+    if (s.steps() == kill_step) throw Killed{};
+  };
+  EXPECT_THROW(run_element(first_sim, k.scene, wide_c15(), k.o, k.c, kill_at, {dir, 0.0}), Killed);
+  ASSERT_TRUE(fs::exists(dir / kElementRunProgressFile));
+
+  Simulation resumed_sim(k.scene.setup);
+  const ElementRunResult resumed = run_element(resumed_sim, k.scene, wide_c15(), k.o, k.c, {}, {dir, 1e9});
+  EXPECT_TRUE(resumed.resumed);
+  EXPECT_FALSE(whole.resumed);
+  EXPECT_EQ(resumed.steps, whole.steps);
+  EXPECT_EQ(resumed.stop_reason, whole.stop_reason);
+  EXPECT_EQ(resumed.t, whole.t);
+  EXPECT_EQ(resumed.v_star, whole.v_star);
+  EXPECT_EQ(resumed.p_star, whole.p_star);
+  EXPECT_EQ(resumed.p_star_viscous, whole.p_star_viscous);
+  EXPECT_EQ(resumed.max_density_deviation, whole.max_density_deviation);
+  EXPECT_EQ(resumed.mixing.tracer_time, whole.mixing.tracer_time);
+  EXPECT_EQ(resumed.mixing.N, whole.mixing.N);
+  for (int kind = 0; kind < 3; ++kind) {
+    EXPECT_EQ(resumed.mixing.S[kind], whole.mixing.S[kind]) << kind;
+    EXPECT_EQ(resumed.mixing.last[kind].S_random, whole.mixing.last[kind].S_random) << kind;
+    EXPECT_EQ(resumed.mixing.fits[kind].segments.size(), whole.mixing.fits[kind].segments.size()) << kind;
+  }
+  ASSERT_EQ(resumed.mixing.snapshots.size(), whole.mixing.snapshots.size());
+  for (std::size_t s = 0; s < whole.mixing.snapshots.size(); ++s) {
+    EXPECT_EQ(resumed.mixing.snapshots[s].N, whole.mixing.snapshots[s].N);
+    EXPECT_EQ(resumed.mixing.snapshots[s].x, whole.mixing.snapshots[s].x);
+    EXPECT_EQ(resumed.mixing.snapshots[s].code, whole.mixing.snapshots[s].code);
+  }
+  EXPECT_EQ(resumed_sim.particles().x, whole_sim.particles().x);
+  EXPECT_EQ(resumed_sim.particles().vz, whole_sim.particles().vz);
+  EXPECT_EQ(resumed_sim.labels(), whole_sim.labels());
+  fs::remove_all(dir);
+}
+
+TEST(ElementRunResume, AProgressFileOfAnotherKindIsAnInputErrorNamingIt) {
+  Case k;
+  const fs::path dir = fs::temp_directory_path() / "tsesim_test_element_resume_bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / kElementRunProgressFile) << R"({"schema": "something-else"})";
+  Simulation sim(k.scene.setup);
+  try {
+    load_element_run(dir, sim);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(kElementRunProgressFile), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(load_element_run(fs::temp_directory_path() / "tsesim_no_such_checkpoint", sim).has_value());
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace tsesim::sph
