@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
+#include "app/element_checkpoint_folder.hpp"
 #include "common/errors.hpp"
 #include "common/output.hpp"
 #include "common/parallel.hpp"
@@ -144,11 +145,20 @@ class ElementCommand : public Command {
                    "ParaView particle files (.vtp and a .pvd in <output>/particles) every this many revolutions "
                    "(0: none)")
         ->check(CLI::NonNegativeNumber);
+    checkpoint_opt_ = sub.add_option("--checkpoint-min", checkpoint_min_,
+                                     "Write a checkpoint every this many minutes of wall time into .<output>.checkpoint/ "
+                                     "beside the output folder, and resume from it when the same run is started again "
+                                     "(0: none; default none with --vtp-every-rev)")
+                          ->check(CLI::NonNegativeNumber);
     sub.add_option("-o,--output", out_, "Output folder (default out/element-<ID>-fz<f_z>)");
   }
 
   int run(const Context& ctx) override {
     ensure_mpi();
+    // Frames written before a kill would be lost on resuming, so the two are not asked for together.
+    if (vtp_every_rev_ > 0 && checkpoint_opt_->count() && checkpoint_min_ > 0)
+      throw InputError("--checkpoint-min: a resumed run cannot restore the ParaView frames of --vtp-every-rev; give one "
+                       "of the two");
     const auto g = geometry::ElementGeometry::load(element_);
     o_.speed_rps = speed_rpm_ / 60.0;
     o_.dx = dx_mm_ * 1e-3;
@@ -172,7 +182,23 @@ class ElementCommand : public Command {
       frames.emplace(out, vtp_every_rev_ / o_.speed_rps);
       observer = [&](const sph::Simulation& s) { frames->observe(s); };
     }
-    const auto r = sph::run_element(sim, scene, g, o_, c_, observer);
+    const auto inputs = sph::element_run_inputs(element_, scene, o_, c_);
+    std::optional<ElementCheckpointFolder> checkpoints;
+    sph::ElementCheckpointing ck;
+    if (!frames && checkpoint_min_ > 0) {
+      checkpoints.emplace(out, inputs);
+      ck = {checkpoints->dir(), checkpoint_min_ * 60.0};
+    }
+    const auto r = [&] {
+      try {
+        auto result = sph::run_element(sim, scene, g, o_, c_, observer, ck);
+        if (checkpoints) checkpoints->forget();
+        return result;
+      } catch (...) {
+        if (checkpoints) checkpoints->forget();
+        throw;
+      }
+    }();
     RunFolder folder(out, "element", ctx.command_line);
     if (frames) frames->move_into(folder);
 
@@ -190,7 +216,7 @@ class ElementCommand : public Command {
     diag::write_axial_velocity_section(folder, "section_vz", sim.particles(), scene.walls, g.fluid_box(), sim.time(),
                                        0.5 * scene.cell_length, scene.dx, scene.cell_length);
     folder.write_json("summary.json", summary);
-    folder.finish(sph::element_run_inputs(element_, scene, o_, c_), summary);
+    folder.finish(inputs, summary);
     if (is_output_rank())
       fmt::print("{}  f_z = {:g} m/s2: V* = {:.5f} ± {:.5f}, dp* = {:.4g}, P* = {:.4g} ± {:.3g}  ({}, {:.2f} rev, {:.0f} s)\n",
                  id, o_.fz, summary["V_star"].get<double>(), r.v.average.stderr_mean, r.dp_star,
@@ -203,7 +229,8 @@ class ElementCommand : public Command {
   std::string element_, kernel_ = "cubic_spline", out_;
   sph::ElementRunOptions o_;
   sph::ElementRunControl c_;
-  double speed_rpm_ = 150.0, dx_mm_ = 0.15, cell_mm_ = 0.0, box_mm_ = 0.5, vtp_every_rev_ = 0.0;
+  double speed_rpm_ = 150.0, dx_mm_ = 0.15, cell_mm_ = 0.0, box_mm_ = 0.5, vtp_every_rev_ = 0.0, checkpoint_min_ = 10.0;
+  CLI::Option* checkpoint_opt_ = nullptr;
 };
 
 }  // namespace

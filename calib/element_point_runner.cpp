@@ -11,24 +11,6 @@ namespace tsesim::calib {
 
 namespace fs = std::filesystem;
 
-nlohmann::json control_json(const sph::ElementRunControl& c) {
-  nlohmann::json j{{"max_revolutions", c.max_revolutions},
-                   {"min_revolutions", c.min_revolutions},
-                   {"min_relaxation_times", c.min_relaxation_times},
-                   {"window_relaxation_times", c.window_relaxation_times},
-                   {"samples_per_window", c.samples_per_window},
-                   {"tolerance_relative", c.tolerance.relative},
-                   {"tolerance_absolute_V_star", c.tolerance.absolute},
-                   {"tolerance_min_periods", c.tolerance.min_periods}};
-  if (c.mixing)
-    j.update({{"tracer_start_revolutions", c.tracer_start_revolutions},
-              {"mixing_revolutions", c.mixing_revolutions},
-              {"box_mm", c.box_m * 1e3},
-              {"box_tolerance", c.box_tolerance},
-              {"segregation_samples_per_revolution", c.segregation_samples_per_revolution}});
-  return j;
-}
-
 ElementPointRunner::ElementPointRunner(std::vector<ElementRunSetup> elements, sph::ElementRunControl control,
                                        PointCheckpoints checkpoints)
     : elements_(std::move(elements)), control_(control), checkpoints_(std::move(checkpoints)) {}
@@ -53,9 +35,7 @@ ElementPointRunner::Point& ElementPointRunner::point(std::size_t task, double fz
 
 nlohmann::json ElementPointRunner::inputs(std::size_t task, double fz, bool mixing) {
   const Point& p = point(task, fz, mixing, false);
-  nlohmann::json in = sph::element_run_inputs(elements_[task].element, p.scene, p.options, p.control);
-  in["control"] = control_json(p.control);
-  return in;
+  return sph::element_run_inputs(elements_[task].element, p.scene, p.options, p.control);
 }
 
 nlohmann::json ElementPointRunner::run(std::size_t task, double fz, bool mixing) {

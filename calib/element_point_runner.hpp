@@ -20,10 +20,6 @@ struct ElementRunSetup {
   sph::ElementRunOptions options;  // fz and cell_length are set per point
 };
 
-// The run-control settings that change a result, for the cache inputs (element_run_inputs names only `mixing`);
-// a field added to ElementRunControl belongs here too, or a cached run could answer a request it does not match.
-nlohmann::json control_json(const sph::ElementRunControl& c);
-
 // Where a run writes its checkpoints (sph/scene/element_run_checkpoint.hpp): <root>/<its cache file's stem>/, every
 // `interval_s` of wall time, removed once the run has finished. A run whose folder is there resumes from it, so a
 // campaign killed mid-run loses at most one interval of that run. An empty root writes none.

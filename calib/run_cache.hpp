@@ -3,8 +3,8 @@
 // where it stopped and can be finished over several sittings on different machines (the files are text that can
 // be committed). An entry is
 //   {"schema": "tsesim-run-cache/1", "inputs": {...}, "summary": {...}, "provenance": {...}}
-// with `inputs` everything that changes the result (sph/scene/element_report's element_run_inputs plus the run
-// control), `summary` what that run reported (element_run_summary), `provenance` the tsesim version, git revision
+// with `inputs` everything that changes the result (sph/scene/element_report's element_run_inputs, the run control
+// included), `summary` what that run reported (element_run_summary), `provenance` the tsesim version, git revision
 // and date (recorded, not compared: a solver change that alters results needs a fresh cache folder).
 // The file is named <element>_fz<f_z>[_mixing]_<hash>.json, the hash being that of the canonical inputs (their
 // compact JSON dump with sorted keys), and is reused only when its inputs equal the request exactly.

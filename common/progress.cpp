@@ -25,6 +25,11 @@ std::string Progress::format_duration(double s) {
   return fmt::format("{}:{:02}", t / 60, t % 60);
 }
 
+Progress::Pace Progress::pace(double done_before, double done, double total, double elapsed_s) {
+  const double rate = elapsed_s > 0 ? (done - done_before) / elapsed_s : 0.0;
+  return {rate, rate > 0 ? (total - done) / rate : NAN};
+}
+
 Progress::Progress(std::string label, double total, std::string unit)
     : label_(std::move(label)),
       unit_(std::move(unit)),
@@ -59,8 +64,7 @@ void Progress::finish() {
 void Progress::draw(double done, bool final) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   const double frac = total_ > 0 ? std::clamp(done / total_, 0.0, 1.0) : 1.0;
-  const double rate = elapsed > 0 ? done / elapsed : 0.0;
-  const double eta = rate > 0 ? (total_ - done) / rate : NAN;
+  const auto [rate, eta] = pace(done_before_, done, total_, elapsed);
   const std::string tail = final ? fmt::format("done in {}", format_duration(elapsed))
                                  : fmt::format("ETA {}", format_duration(eta));
   if (tty_) {

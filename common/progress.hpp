@@ -16,6 +16,8 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
 
   void update(double done);
+  // A run resumed at `done`: its rate and ETA count only what is done from here on.
+  void resumed_at(double done) { done_before_ = done; }
   // Prints the final line (and a newline on a terminal).
   void finish();
 
@@ -23,12 +25,17 @@ class Progress {
   static bool quiet();
   // Formats seconds as h:mm:ss or m:ss.
   static std::string format_duration(double seconds);
+  // Units per second done since the start (or the resume at `done_before`), and the seconds left at that rate.
+  struct Pace {
+    double rate, eta_s;
+  };
+  static Pace pace(double done_before, double done, double total, double elapsed_s);
 
  private:
   void draw(double done, bool final);
 
   std::string label_, unit_;
-  double total_;
+  double total_, done_before_ = 0.0;
   bool tty_, finished_ = false;
   std::FILE* out_;
   std::chrono::steady_clock::time_point t0_, last_draw_;

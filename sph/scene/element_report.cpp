@@ -5,6 +5,30 @@
 
 namespace tsesim::sph {
 
+namespace {
+
+// The run-control settings that change a result. A field added to ElementRunControl belongs here too, or a cached
+// run could answer a request it does not match, and a checkpoint could be resumed by a run it does not belong to.
+nlohmann::json element_run_control_json(const ElementRunControl& c) {
+  nlohmann::json j{{"max_revolutions", c.max_revolutions},
+                   {"min_revolutions", c.min_revolutions},
+                   {"min_relaxation_times", c.min_relaxation_times},
+                   {"window_relaxation_times", c.window_relaxation_times},
+                   {"samples_per_window", c.samples_per_window},
+                   {"tolerance_relative", c.tolerance.relative},
+                   {"tolerance_absolute_V_star", c.tolerance.absolute},
+                   {"tolerance_min_periods", c.tolerance.min_periods}};
+  if (c.mixing)
+    j.update({{"tracer_start_revolutions", c.tracer_start_revolutions},
+              {"mixing_revolutions", c.mixing_revolutions},
+              {"box_mm", c.box_m * 1e3},
+              {"box_tolerance", c.box_tolerance},
+              {"segregation_samples_per_revolution", c.segregation_samples_per_revolution}});
+  return j;
+}
+
+}  // namespace
+
 nlohmann::json element_run_inputs(const std::string& element, const ElementScene& scene, const ElementRunOptions& o,
                                   const ElementRunControl& c) {
   nlohmann::json inputs = {{"element", element},
@@ -32,6 +56,7 @@ nlohmann::json element_run_inputs(const std::string& element, const ElementScene
   // Only when set, so that the runs cached before the option keep their keys.
   if (o.hold_free_volume) inputs["hold_free_volume"] = true;
   if (o.density_diffusion_delta > 0.0) inputs["density_diffusion_delta"] = o.density_diffusion_delta;
+  inputs["control"] = element_run_control_json(c);
   return inputs;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// What one element run leaves behind, as JSON: its inputs (every option that changes the result, so a campaign
-// can tell whether a cached run answers a request) and its summary (issue 5's `summary.json`). `tsesim element`
+// What one element run leaves behind, as JSON: its inputs (every option that changes the result, the run control
+// included, so that a campaign can tell whether a cached run answers a request, and a rerun whether a checkpoint
+// is its own) and its summary (issue 5's `summary.json`). `tsesim element`
 // and `tsesim calibrate` write the same documents.
 #include <string>
 

@@ -122,6 +122,7 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   Progress progress(fmt::format("element {}", g.element().name), c.mixing ? c.tracer_start_revolutions + c.mixing_revolutions
                                                                           : c.max_revolutions,
                     "rev");
+  if (resumed) progress.resumed_at(sim.time() * o.speed_rps);
   SegregationSampler sampler(scene, g, c);
   r.mixing.rule = sampler.rule();
   const double seg_dt = rev_time / c.segregation_samples_per_revolution;

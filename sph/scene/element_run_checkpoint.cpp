@@ -9,6 +9,7 @@
 
 #include "common/errors.hpp"
 #include "common/output.hpp"
+#include "common/parallel.hpp"
 
 namespace tsesim::sph {
 
@@ -130,6 +131,8 @@ ElementRunProgress progress_from(const json& j) {
 
 void save_element_run(const std::filesystem::path& dir, const Simulation& sim, const ElementRunProgress& progress) {
   namespace fs = std::filesystem;
+  // Every rank of a split simulation holds the whole state; one writes it.
+  if (solver_rank() != 0) return;
   fs::create_directories(dir);
   // The solver's file is new for every checkpoint and the progress names it, written after it: a kill at any
   // point leaves a progress file whose solver state is there. The older solver files go last.

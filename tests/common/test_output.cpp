@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -36,4 +37,13 @@ TEST(Progress, FormatsDurations) {
   EXPECT_EQ(tsesim::Progress::format_duration(59.4), "0:59");
   EXPECT_EQ(tsesim::Progress::format_duration(3725), "1:02:05");
   EXPECT_EQ(tsesim::Progress::format_duration(-1), "--:--");
+}
+
+TEST(Progress, AResumedRunsRateCountsOnlyWhatWasDoneSinceTheResume) {
+  // Resumed at 0.36 of 2 revolutions, 0.04 done in 100 s: 4e-4 rev/s and 4,000 s left, not 0.004 rev/s.
+  const auto p = tsesim::Progress::pace(0.36, 0.40, 2.0, 100.0);
+  EXPECT_NEAR(p.rate, 4e-4, 1e-12);
+  EXPECT_NEAR(p.eta_s, 4000.0, 1e-6);
+  EXPECT_NEAR(tsesim::Progress::pace(0.0, 0.5, 2.0, 100.0).eta_s, 300.0, 1e-9);
+  EXPECT_TRUE(std::isnan(tsesim::Progress::pace(0.4, 0.4, 2.0, 10.0).eta_s));
 }

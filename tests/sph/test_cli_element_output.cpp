@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 
 // The wide-clearance test element at a coarse spacing runs in seconds; 0.0004 rev (about 30 steps) ends well
 // before its near-wall particles run away (a few hundred steps) and long before the averages could converge.
-const std::string kTinyRun =
-    "element " + std::string(TSESIM_SOURCE_DIR) + "/tests/sph/data/wide_C15.json --dx-mm 0.4 --max-rev 0.0004";
+const std::string kTinyElement = "element " + std::string(TSESIM_SOURCE_DIR) + "/tests/sph/data/wide_C15.json --dx-mm 0.4";
+const std::string kTinyRun = kTinyElement + " --max-rev 0.0004";
 
 std::string read(const fs::path& p) {
   std::ifstream in(p);
@@ -138,5 +138,50 @@ TEST(CliElementOutput, MixingRunWritesTheSegregationSeriesTracerPicturesAndTheBo
     }
   }
   EXPECT_EQ(names_in(parent), std::set<std::string>{"run"});
+  fs::remove_all(parent);
+}
+
+TEST(CliElementOutput, AKilledRunResumesFromItsCheckpointAndEndsAsTheUninterruptedOne) {
+  const fs::path parent = fresh_parent(), out = parent / "run", ck = parent / ".run.checkpoint";
+  // About 140 steps after a short packing: long enough to be killed mid-run, with a checkpoint before every step.
+  const auto command = [](const fs::path& o) {
+    return std::string(TSESIM_BINARY) + " -q " + kTinyElement + " --packing-steps 100 --max-rev 0.002 -o " + o.string();
+  };
+  const std::string run = command(out), every_step = " --checkpoint-min 1e-6";
+  const auto uninterrupted = tsesim::testing::run_command(command(parent / "ref") + " --checkpoint-min 0 2>&1");
+  ASSERT_EQ(uninterrupted.code, 0) << uninterrupted.output;
+  // The first try is killed (SIGKILL: no clean-up) once it has checkpointed step 50.
+  const auto killed = tsesim::testing::run_command(
+      "(" + run + every_step + " >/dev/null 2>&1 & p=$!; until grep -Eqs '\"solver_step\":([5-9][0-9]|[1-9][0-9]{2})' " +
+      (ck / "element_run.json").string() + " || ! kill -0 $p 2>/dev/null; do sleep 0.01; done; kill -9 $p 2>/dev/null && echo killed)");
+  ASSERT_EQ(killed.output, "killed\n") << "the run ended before it could be killed";
+  EXPECT_FALSE(fs::exists(out));
+  ASSERT_TRUE(fs::exists(ck / "inputs.json"));
+  // Other options are refused, naming the folder, and leave the checkpoint alone.
+  const auto other = tsesim::testing::run_command(run + every_step + " --fz 50 2>&1");
+  EXPECT_EQ(other.code, 2) << other.output;
+  EXPECT_NE(other.output.find(ck.string()), std::string::npos) << other.output;
+  EXPECT_TRUE(fs::exists(ck / "element_run.json"));
+  // The same options resume, and end where the uninterrupted run ended.
+  const auto resumed = tsesim::testing::run_command(run + every_step + " 2>&1");
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  const auto a = nlohmann::json::parse(read(parent / "ref" / "summary.json"));
+  const auto b = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_EQ(b.value("resumed_from_checkpoint", false), true);
+  for (const char* key : {"steps", "revolutions", "max_density_deviation", "V_star", "P_star"})
+    EXPECT_EQ(a.at(key), b.at(key)) << key;
+  // The v_z section is drawn from the final particles: equal files, equal end states.
+  EXPECT_EQ(read(parent / "ref" / "section_vz.csv"), read(out / "section_vz.csv"));
+  EXPECT_FALSE(fs::exists(ck));
+  EXPECT_EQ(names_in(parent), (std::set<std::string>{"ref", "run"}));
+  fs::remove_all(parent);
+}
+
+TEST(CliElementOutput, CheckpointsAndParaViewFramesAskedTogetherAreRefused) {
+  const fs::path parent = fresh_parent(), out = parent / "run";
+  const auto r = tsesim::testing::run_tsesim(kTinyRun + " --vtp-every-rev 0.0002 --checkpoint-min 5 -o " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--checkpoint-min"), std::string::npos) << r.output;
+  EXPECT_TRUE(names_in(parent).empty());
   fs::remove_all(parent);
 }
