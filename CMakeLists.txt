@@ -21,6 +21,7 @@ find_package(spdlog 1.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(GSL 2.5 REQUIRED)  # Student quantiles of the trend checks
 
 add_library(tsesim_warnings INTERFACE)
 target_compile_options(tsesim_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${TSESIM_WERROR}>:-Werror>)
@@ -63,7 +64,7 @@ tsesim_library(tsesim_onedmodel onedmodel)
 target_link_libraries(tsesim_onedmodel PUBLIC tsesim_common SUNDIALS::cvode SUNDIALS::ida SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense SUNDIALS::sunlinsolband SUNDIALS::sunmatrixband)
 
 tsesim_library(tsesim_calib calib)
-target_link_libraries(tsesim_calib PUBLIC tsesim_sph tsesim_onedmodel)
+target_link_libraries(tsesim_calib PUBLIC tsesim_sph tsesim_onedmodel PRIVATE GSL::gsl)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
 add_executable(tsesim ${app_srcs})

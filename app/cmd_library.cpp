@@ -35,7 +35,7 @@ class LibraryCommand : public Command {
     std::fputs(fmt::format("{} ({}), {} elements\n\n", path.string(), lib.at("machine").at("name").get<std::string>(),
                            lib.at("elements").size()).c_str(), stdout);
     std::fputs(calib::library_table(lib).c_str(), stdout);
-    std::fputs("\ntrend checks (thesis §4.1; a step counts when it exceeds 2 combined standard errors):\n", stdout);
+    std::fputs("\ntrend checks (thesis §4.1; a step counts when it exceeds t combined standard errors, t Student's 95 % quantile):\n", stdout);
     for (const auto& c : checks)
       std::fputs(fmt::format("  {:<48} {:<16} {}\n", c.claim, c.verdict, c.evidence).c_str(), stdout);
     return 0;

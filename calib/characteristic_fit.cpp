@@ -51,6 +51,19 @@ auto effective_variance_fit(std::span<const double> sy, std::span<const double> 
   return f;
 }
 
+// The degrees of freedom of a fit's errors: its scatter's, or the fewest of the point errors it was weighted by
+// (0 when one of those is unknown, or the fit was weighted by none).
+int error_dof(std::size_t scatter_dof, std::span<const OperatingPoint> points, bool by_v, bool by_p) {
+  if (scatter_dof > 0) return static_cast<int>(scatter_dof);
+  if (!by_v && !by_p) return 0;
+  int dof = std::numeric_limits<int>::max();
+  for (const auto& q : points) {
+    if (by_v) dof = std::min(dof, q.v_star_dof);
+    if (by_p) dof = std::min(dof, q.p_star_dof);
+  }
+  return std::max(dof, 0);
+}
+
 }  // namespace
 
 Characteristic fit_characteristic(std::span<const OperatingPoint> points, bool neutral) {
@@ -84,8 +97,10 @@ Characteristic fit_characteristic(std::span<const OperatingPoint> points, bool n
         [](const ProportionalFit& f) { return f.slope; });
     c.A0 = {-pressure.slope, std::sqrt(pressure.var_slope)};
     c.r2_pressure = pressure.r2;
+    c.pressure_error_dof = error_dof(pressure.scatter_dof, points, v_errors, false);
     const auto power = fit_constant(p, sp);
     c.B0 = {power.value, std::sqrt(power.var_value)};
+    c.power_error_dof = error_dof(power.scatter_dof, points, false, p_errors);
     c.r2_power = std::numeric_limits<double>::quiet_NaN();
     return c;
   }
@@ -94,10 +109,12 @@ Characteristic fit_characteristic(std::span<const OperatingPoint> points, bool n
       sdp, sv, [&](const std::vector<double>& s) { return fit_line(v, dp, s); }, line_slope);
   intercepts(pressure, c.A1, c.A2);
   c.r2_pressure = pressure.r2;
+  c.pressure_error_dof = error_dof(pressure.scatter_dof, points, v_errors, false);
   const auto power = effective_variance_fit(
       sp, sv, [&](const std::vector<double>& s) { return fit_line(v, p, s); }, line_slope);
   intercepts(power, c.B1, c.B2);
   c.r2_power = power.r2;
+  c.power_error_dof = error_dof(power.scatter_dof, points, v_errors && p_errors, p_errors);
   return c;
 }
 

@@ -13,6 +13,8 @@
 // From a line y = a + b x: A2 = a and A1 = -a/b, with the delta-method variance
 //   var A1 = var a / b^2 + a^2 var b / b^4 - 2 a cov(a,b) / b^3,
 // and the same for B2, B1. A line with b = 0 has no finite root: A1 (or B1) is then infinite.
+// The errors' degrees of freedom let a reader use Student quantiles (library_trends): a few period means give
+// a standard error that is itself uncertain.
 #include <cstddef>
 #include <span>
 
@@ -24,6 +26,8 @@ struct OperatingPoint {
   double p_star;
   double p_star_stderr = 0.0;  // 0 when unknown
   double v_star_stderr = 0.0;  // 0 when unknown
+  // Degrees of freedom of those errors (the number of period means behind them, less one); 0 when unknown.
+  int p_star_dof = 0, v_star_dof = 0;
 };
 
 struct Estimate {
@@ -38,6 +42,9 @@ struct Characteristic {
   double r2_pressure = 0.0;
   double r2_power = 0.0;  // for a neutral element there is no slope to explain: NaN
   std::size_t points = 0;
+  // Degrees of freedom of the pressure and the power fit's standard errors: the scatter's n - p when the fit's
+  // covariance rests on it, else the fewest of the point errors that weighted it; 0 when unknown.
+  int pressure_error_dof = 0, power_error_dof = 0;
 };
 
 Characteristic fit_characteristic(std::span<const OperatingPoint> points, bool neutral);

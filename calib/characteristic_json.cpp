@@ -34,6 +34,8 @@ nlohmann::json characteristic_json(const Characteristic& c) {
   put_if_finite(j, "r2_pressure", c.r2_pressure);
   put_if_finite(j, "r2_power", c.r2_power);
   j["points"] = c.points;
+  if (c.pressure_error_dof > 0) j["pressure_error_dof"] = c.pressure_error_dof;
+  if (c.power_error_dof > 0) j["power_error_dof"] = c.power_error_dof;
   return j;
 }
 

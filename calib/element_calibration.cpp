@@ -69,8 +69,10 @@ CalibratedElement calibrate_element(const std::string& name, const geometry::Ele
   int unconverged = 0;
   for (const auto& r : c.points) {
     const auto p = read_run_point(r.summary, r.file);
-    points.push_back({p.v_star, p.dp_star, p.p_star, p.p_star_stderr, p.v_star_stderr});
+    points.push_back({p.v_star, p.dp_star, p.p_star, p.p_star_stderr, p.v_star_stderr, p.p_star_dof, p.v_star_dof});
     e.fit_points.push_back(fit_point(r));
+    if (p.v_star_dof > 0) e.fit_points.back()["V_star_dof"] = p.v_star_dof;
+    if (p.p_star_dof > 0) e.fit_points.back()["P_star_dof"] = p.p_star_dof;
     revolutions += p.revolutions;
     wall += p.wall_time_s;
     unconverged += p.converged ? 0 : 1;

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include <fmt/format.h>
+#include <gsl/gsl_cdf.h>
 
 #include "calib/linear_fit.hpp"
 #include "calib/characteristic_fit.hpp"
@@ -14,15 +15,37 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kSignificance = 2.0;  // combined standard errors
+// A coefficient and the degrees of freedom of its standard error (0: unknown).
+struct Coefficient {
+  Estimate e;
+  double dof = 0.0;
+};
 
-Estimate coefficient(const json& element, const char* key) {
+Coefficient coefficient(const json& element, const char* key) {
   const auto& c = element.at("characteristic");
   const std::string err = std::string(key) + "_stderr";
-  return {c.value(key, std::nan("")), c.contains(err) ? c[err].get<double>() : 0.0};
+  const char* dof = key[0] == 'A' ? "pressure_error_dof" : "power_error_dof";
+  return {{c.value(key, std::nan("")), c.contains(err) ? c[err].get<double>() : 0.0}, c.value(dof, 0.0)};
+}
+
+// How many standard errors a difference must exceed: Student's two-sided 95 % quantile for the errors' degrees of
+// freedom (4.30 for 2, 2.23 for 10), or two when they are unknown (a library written before they were kept).
+double significance(double dof) { return dof > 0.0 ? gsl_cdf_tdist_Pinv(0.975, dof) : 2.0; }
+
+// Welch–Satterthwaite degrees of freedom of the combined error of a - b; 0 when either is unknown.
+double combined_dof(const Coefficient& a, const Coefficient& b) {
+  if (!(a.dof > 0.0 && b.dof > 0.0)) return 0.0;
+  const double va = a.e.stderr_value * a.e.stderr_value, vb = b.e.stderr_value * b.e.stderr_value;
+  if (!(va + vb > 0.0)) return std::min(a.dof, b.dof);
+  return (va + vb) * (va + vb) / (va * va / a.dof + vb * vb / b.dof);
 }
 
 std::string show(const Estimate& e) { return fmt::format("{:.4g} ± {:.2g}", e.value, e.stderr_value); }
+std::string show(const Coefficient& c) { return show(c.e); }
+
+std::string show_threshold(double dof) {
+  return dof > 0.0 ? fmt::format("t = {:.3g} for {:.3g} dof", significance(dof), dof) : "2 standard errors, dof unknown";
+}
 
 double geometry_number(const json& element, const char* key) {
   const auto& g = element.value("geometry", json::object());
@@ -38,17 +61,22 @@ bool has_own_gaps(const json& e) {
          std::isfinite(geometry_number(e, "screw_barrel_clearance_mm"));
 }
 
-// The verdict on steps a -> b that should all go `up` (or down), each step a pair of estimates.
-std::string verdict(const std::vector<std::pair<Estimate, Estimate>>& steps, bool up) {
+using Steps = std::vector<std::pair<Coefficient, Coefficient>>;
+
+// The verdict on steps a -> b that should all go `up` (or down), each step a pair of estimates; each step's
+// threshold, as `show_threshold` says it, goes to `thresholds`.
+std::string verdict(const Steps& steps, bool up, std::string& thresholds) {
   if (steps.empty()) return "not checkable";
-  bool all = true;
+  bool all = true, failed = false;
   for (const auto& [a, b] : steps) {
-    const double d = (up ? 1.0 : -1.0) * (b.value - a.value);
-    const double s = std::hypot(a.stderr_value, b.stderr_value);
-    if (d < -kSignificance * s) return "fails";
-    all = all && d > kSignificance * s;
+    const double d = (up ? 1.0 : -1.0) * (b.e.value - a.e.value);
+    const double dof = combined_dof(a, b);
+    const double s = significance(dof) * std::hypot(a.e.stderr_value, b.e.stderr_value);
+    thresholds += fmt::format("{}{}", thresholds.empty() ? "" : ", ", show_threshold(dof));
+    failed = failed || d < -s;
+    all = all && d > s;
   }
-  return all ? "holds" : "not significant";
+  return failed ? "fails" : all ? "holds" : "not significant";
 }
 
 TrendCheck pitch_trend(const json& lib, const char* key, bool up) {
@@ -59,15 +87,17 @@ TrendCheck pitch_trend(const json& lib, const char* key, bool up) {
   std::sort(group.begin(), group.end(),
             [](const json* a, const json* b) { return geometry_number(*a, "pitch_mm") < geometry_number(*b, "pitch_mm"); });
   TrendCheck t{fmt::format("{} {} with pitch", key, up ? "grows" : "falls"), "", ""};
-  std::vector<std::pair<Estimate, Estimate>> steps;
+  Steps steps;
   for (std::size_t i = 0; i < group.size(); ++i) {
-    const Estimate e = coefficient(*group[i], key);
+    const Coefficient e = coefficient(*group[i], key);
     t.evidence += fmt::format("{}{} (pitch {:g} mm) {}", i ? (up ? " < " : " > ") : "", group[i]->at("name").get<std::string>(),
                               geometry_number(*group[i], "pitch_mm"), show(e));
     if (i) steps.emplace_back(coefficient(*group[i - 1], key), e);
   }
-  t.verdict = verdict(steps, up);
+  std::string thresholds;
+  t.verdict = verdict(steps, up, thresholds);
   if (group.size() < 2) t.evidence = "needs two right-handed conveying elements of different pitch";
+  else t.evidence += " (steps against " + thresholds + ")";
   return t;
 }
 
@@ -79,6 +109,7 @@ TrendCheck origin_trend(const json& lib) {
     if (!e.at("characteristic").at("flow_neutral").get<bool>()) continue;
     std::vector<double> dp, v, s;
     bool errors = true;
+    double point_dof = INFINITY;
     for (const auto& p : e.value("fit_points", json::array())) {
       if (!p.contains("dp_star") || !p.contains("V_star") || !p["V_star"].is_number()) continue;
       dp.push_back(p["dp_star"].get<double>());
@@ -86,6 +117,7 @@ TrendCheck origin_trend(const json& lib) {
       const double err = p.contains("V_star_stderr") && p["V_star_stderr"].is_number() ? p["V_star_stderr"].get<double>() : 0.0;
       s.push_back(err);
       errors = errors && err > 0.0;
+      point_dof = std::min(point_dof, p.value("V_star_dof", 0.0));
     }
     const std::string name = e.at("name").get<std::string>();
     if (!t.evidence.empty()) t.evidence += "; ";
@@ -97,10 +129,12 @@ TrendCheck origin_trend(const json& lib) {
     if (!errors) s.clear();
     const LineFit f = fit_line(dp, v, s);
     const double sa = std::sqrt(f.var_intercept);
-    const bool holds = std::abs(f.intercept) <= kSignificance * sa;
+    // The intercept's error rests on the scatter, or on the point errors and so on their period means.
+    const double dof = f.scatter_dof > 0 ? static_cast<double>(f.scatter_dof) : errors ? point_dof : 0.0;
+    const bool holds = std::abs(f.intercept) <= significance(dof) * sa;
     verdicts.push_back(holds ? "holds" : "fails");
-    t.evidence += fmt::format("{}: free line V*(dp* = 0) = {:.3g} ± {:.2g} ({} points), A0 = {}", name, f.intercept, sa,
-                              dp.size(), show(coefficient(e, "A0")));
+    t.evidence += fmt::format("{}: free line V*(dp* = 0) = {:.3g} ± {:.2g} ({} points; {}), A0 = {}", name, f.intercept,
+                              sa, dp.size(), show_threshold(dof), show(coefficient(e, "A0")));
   }
   if (!verdicts.empty())
     t.verdict = std::all_of(verdicts.begin(), verdicts.end(), [](const std::string& x) { return x == "holds"; }) ? "holds" : "fails";
@@ -113,7 +147,7 @@ TrendCheck gap_trend(const json& lib) {
   const double s0 = m.value("screw_screw_clearance_mm", std::nan(""));
   const double b0 = 0.5 * (m.at("barrel_bore_mm").get<double>() - m.at("screw_outer_diameter_mm").get<double>());
   TrendCheck t{"the smaller gap raises A2 and B2", "", ""};
-  std::vector<std::pair<Estimate, Estimate>> steps;
+  Steps steps;
   for (const auto& small : lib.at("elements")) {
     if (!is_right_conveying(small) || !has_own_gaps(small)) continue;
     const double s = std::isfinite(geometry_number(small, "screw_screw_clearance_mm")) ? geometry_number(small, "screw_screw_clearance_mm") : s0;
@@ -131,8 +165,10 @@ TrendCheck gap_trend(const json& lib) {
       }
     }
   }
-  t.verdict = verdict(steps, true);
+  std::string thresholds;
+  t.verdict = verdict(steps, true, thresholds);
   if (steps.empty()) t.evidence = "needs a conveying element with smaller gaps and one of the same pitch with the machine's";
+  else t.evidence += " (steps against " + thresholds + ")";
   return t;
 }
 

@@ -3,11 +3,14 @@
 // measured numbers it rests on, so that a README can quote them from any library:
 //   - A1 grows with pitch and A2 falls with pitch (right-handed conveying elements of the machine's own gaps);
 //   - a flow-neutral element's pressure characteristic passes through the origin: a free line through its fit
-//     points meets V* = 0 at dp* = 0 within two standard errors;
+//     points meets V* = 0 at dp* = 0 within t standard errors;
 //   - the smaller gap raises A2 and B2 (a conveying element with smaller clearances against the same pitch).
-// A trend "holds" when every step goes its way by more than two combined standard errors, "fails" when one goes
+// A trend "holds" when every step goes its way by more than t combined standard errors, "fails" when one goes
 // the other way by more than that, and is "not significant" otherwise; "not checkable" when the library lacks
-// the elements or points.
+// the elements or points. t is Student's two-sided 95 % quantile for the degrees of freedom of the errors (the
+// library's `pressure_error_dof`, `power_error_dof` and the fit points' `V_star_dof`; Welch–Satterthwaite for a
+// difference), 2 when the library does not give them: a standard error from three period means is itself
+// uncertain, and two of them are no significant miss.
 #include <string>
 #include <vector>
 

@@ -38,6 +38,13 @@ double covariance_scale(double chi2, std::size_t n, std::size_t params, bool wei
   return dof > 0 ? std::max(1.0, chi2 / dof) : 1.0;
 }
 
+// The degrees of freedom of that covariance when it rests on the scatter, else 0 (see the header).
+std::size_t scatter_dof(double chi2, std::size_t n, std::size_t params, bool weighted) {
+  if (n <= params) return 0;
+  const std::size_t dof = n - params;
+  return !weighted || chi2 > static_cast<double>(dof) ? dof : 0;
+}
+
 }  // namespace
 
 LineFit fit_line(std::span<const double> x, std::span<const double> y, std::span<const double> sigma_y) {
@@ -73,6 +80,7 @@ LineFit fit_line(std::span<const double> x, std::span<const double> y, std::span
   f.var_slope = scale / sxx;
   f.var_intercept = scale * (1.0 / sw + mx * mx / sxx);
   f.cov = -scale * mx / sxx;
+  f.scatter_dof = scatter_dof(f.chi2, n, 2, !sigma_y.empty());
   return f;
 }
 
@@ -95,6 +103,7 @@ ProportionalFit fit_through_origin(std::span<const double> x, std::span<const do
   for (std::size_t i = 0; i < n; ++i) chi2 += w[i] * (y[i] - f.slope * x[i]) * (y[i] - f.slope * x[i]);
   f.r2 = syy > 0.0 ? 1.0 - chi2 / syy : 1.0;
   f.var_slope = covariance_scale(chi2, n, 1, !sigma_y.empty()) / sxx;
+  f.scatter_dof = scatter_dof(chi2, n, 1, !sigma_y.empty());
   return f;
 }
 
@@ -110,7 +119,7 @@ ConstantFit fit_constant(std::span<const double> y, std::span<const double> sigm
   m /= sw;
   double chi2 = 0.0;
   for (std::size_t i = 0; i < n; ++i) chi2 += w[i] * (y[i] - m) * (y[i] - m);
-  return {m, covariance_scale(chi2, n, 1, !sigma_y.empty()) / sw, n};
+  return {m, covariance_scale(chi2, n, 1, !sigma_y.empty()) / sw, n, scatter_dof(chi2, n, 1, !sigma_y.empty())};
 }
 
 }  // namespace tsesim::calib

@@ -15,6 +15,14 @@ double error_or_unknown(const config::Node& n, const char* key) {
   return e;
 }
 
+// The series' `periods` (element_run_summary's V_star_series, P_star_series), less one.
+int error_dof(const config::Node& n, const char* series) {
+  const auto& j = n.raw();
+  if (!j.contains(series) || !j[series].is_object() || !j[series].contains("periods")) return 0;
+  const auto& periods = j[series]["periods"];
+  return periods.is_number_integer() && periods.get<int>() > 1 ? periods.get<int>() - 1 : 0;
+}
+
 }  // namespace
 
 RunPoint read_run_point(const config::Node& s) {
@@ -28,6 +36,8 @@ RunPoint read_run_point(const config::Node& s) {
   p.revolutions = s.number("revolutions", config::Range::non_negative());
   p.wall_time_s = s.number("wall_time_s", config::Range::non_negative());
   p.converged = s.boolean("converged");
+  p.v_star_dof = error_dof(s, "V_star_series");
+  p.p_star_dof = error_dof(s, "P_star_series");
   return p;
 }
 

@@ -15,6 +15,7 @@ struct RunPoint {
   double p_star = 0.0, p_star_stderr = 0.0;
   double revolutions = 0.0, wall_time_s = 0.0;
   bool converged = false;
+  int v_star_dof = 0, p_star_dof = 0;  // period means behind the errors, less one; 0 when the summary does not say
 };
 
 // Throws ConfigError naming the pointer when a field is missing or not a finite number. A standard error that is

@@ -57,6 +57,8 @@ Characteristic read_characteristic(const Node& n, const std::string& hand) {
   n.number_or("r2_pressure", 1.0, Range::closed(-1e9, 1.0));
   n.number_or("r2_power", 1.0, Range::closed(-1e9, 1.0));
   n.allow("points");
+  for (const char* dof : {"pressure_error_dof", "power_error_dof"})
+    if (n.has(dof)) n.number(dof, Range::closed(1.0, 1e9));
   n.allow("note");
   n.done();
   return c;

@@ -145,3 +145,36 @@ TEST(CalibCharacteristicFit, JsonNamesTheCoefficientsOfItsKind) {
   EXPECT_NEAR(n["A0"].get<double>(), 40.0, 1e-12);
   EXPECT_FALSE(n.contains("A1"));
 }
+
+TEST(CalibCharacteristicFit, TheErrorsDegreesOfFreedomComeFromThePointsOrFromTheScatter) {
+  // On the lines, with errors: the fits rest on the point errors, so on their fewest period means.
+  auto p = conveying({0.05, 0.15, 0.25, 0.35}, 0.3, 12.0, 0.9, 8.0);
+  const int v_dof[] = {4, 2, 6, 5}, p_dof[] = {9, 9, 3, 9};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p[i].v_star_stderr = 1e-3;
+    p[i].p_star_stderr = 0.05;
+    p[i].v_star_dof = v_dof[i];
+    p[i].p_star_dof = p_dof[i];
+  }
+  auto c = fit_characteristic(p, false);
+  EXPECT_EQ(c.pressure_error_dof, 2);  // weighted by the V* errors alone (Δp* is exact)
+  EXPECT_EQ(c.power_error_dof, 2);     // by the P* and the V* errors
+  EXPECT_EQ(characteristic_json(c).at("pressure_error_dof"), 2);
+  // Scattered far beyond those errors: the PDG scale factor makes the scatter count, on n - 2 = 2 dof.
+  for (std::size_t i = 0; i < p.size(); ++i) p[i].dp_star += (i % 2 ? 1.0 : -1.0);
+  c = fit_characteristic(p, false);
+  EXPECT_EQ(c.pressure_error_dof, 2);
+  p.push_back(p.back());
+  p.back().v_star = 0.45;
+  p.back().dp_star = 12.0 * (1 - 0.45 / 0.3) + 1.0;
+  p.back().p_star = 8.0 * (1 - 0.45 / 0.9);
+  c = fit_characteristic(p, false);
+  EXPECT_EQ(c.pressure_error_dof, 3);
+  EXPECT_EQ(c.power_error_dof, 2);  // the power still lies on its line: its point errors count
+  // One point that does not say: unknown, and the library leaves the key out.
+  p[0].v_star_dof = 0;
+  c = fit_characteristic(p, false);
+  EXPECT_EQ(c.pressure_error_dof, 3);
+  EXPECT_EQ(c.power_error_dof, 0);
+  EXPECT_FALSE(characteristic_json(c).contains("power_error_dof"));
+}

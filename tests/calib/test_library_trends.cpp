@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "calib/library_trends.hpp"
+#include "calib/linear_fit.hpp"
 
 using namespace tsesim::calib;
 using nlohmann::json;
@@ -80,4 +84,35 @@ TEST(CalibLibraryTrends, ReversedOrUnresolvedStepsAreCalledSo) {
   EXPECT_EQ(close.at("the smaller gap raises A2 and B2").verdict, "not checkable");
   EXPECT_EQ(by_claim(library({conveying("C15", 15, 0.09, 9000, 3000, 0.01)})).at("A1 grows with pitch").verdict,
             "not checkable");
+}
+
+TEST(CalibLibraryTrends, FewPeriodMeansWidenTheThresholdToStudentsQuantile) {
+  // 0.0045 apart with errors 0.001 each: 3.2 combined standard errors. Without degrees of freedom that exceeds
+  // two; with one each (Welch–Satterthwaite: 2 for the difference, t = 4.30) it does not; with 30 each it does.
+  auto a = conveying("C10", 10, 0.1, 9000, 3000, 0.01), b = conveying("C15", 15, 0.1045, 8000, 3000, 0.01 / 1.045);
+  EXPECT_EQ(by_claim(library({a, b})).at("A1 grows with pitch").verdict, "holds");
+  for (auto* e : {&a, &b}) (*e)["characteristic"]["pressure_error_dof"] = 1;
+  const auto few = by_claim(library({a, b})).at("A1 grows with pitch");
+  EXPECT_EQ(few.verdict, "not significant") << few.evidence;
+  EXPECT_NE(few.evidence.find("t = 4.3 for 2 dof"), std::string::npos) << few.evidence;
+  for (auto* e : {&a, &b}) (*e)["characteristic"]["pressure_error_dof"] = 30;
+  EXPECT_EQ(by_claim(library({a, b})).at("A1 grows with pitch").verdict, "holds");
+
+  // A flow-neutral element 3 intercept errors off the origin, its points exactly on their line: a miss by two
+  // standard errors, none by Student's 4.30 when each point's error rests on three period means.
+  json k = neutral(0.0);
+  std::vector<double> dp, v, s;
+  for (const auto& p : k["fit_points"]) {
+    dp.push_back(p["dp_star"]);
+    v.push_back(p["V_star"]);
+    s.push_back(p["V_star_stderr"]);
+  }
+  const double offset = 3.0 * std::sqrt(fit_line(dp, v, s).var_intercept);
+  for (auto& p : k["fit_points"]) p["V_star"] = p["V_star"].get<double>() + offset;
+  const std::string origin = "flow-neutral elements pass through the origin";
+  EXPECT_EQ(by_claim(library({k})).at(origin).verdict, "fails");
+  for (auto& p : k["fit_points"]) p["V_star_dof"] = 2;
+  const auto wide = by_claim(library({k})).at(origin);
+  EXPECT_EQ(wide.verdict, "holds") << wide.evidence;
+  EXPECT_NE(wide.evidence.find("t = 4.3 for 2 dof"), std::string::npos) << wide.evidence;
 }
