@@ -97,6 +97,11 @@ int CellGrid::neighbours(int cell, NeighbourRange* out) const {
       double sy;
       if (!wrap(1, jy, sy)) continue;
       const int row = (jz * n_[1] + jy) * n_[0];
+      // A row that needs no wrap along x is one contiguous range: the common case, taken without a cell loop.
+      if (ix - reach >= 0 && ix + reach < n_[0]) {
+        out[k++] = {start_[row + ix - reach], start_[row + ix + reach + 1], 0.0, sy, sz};
+        continue;
+      }
       for (int dx = -reach; dx <= reach; ++dx) {
         int jx = ix + dx;
         double sx;
