@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "common/plot.hpp"
+#include "sph/diagnostics/segregation_plot.hpp"
 #include "sph/scene/element_run.hpp"
 
 namespace tsesim::calib {
@@ -89,6 +90,24 @@ void write_mixing_plot(RunFolder& folder, const std::vector<const CalibratedElem
 
 }  // namespace
 
+// Thesis Fig. 4.6 for every element whose mixing run kept its series: log S against N with the decay fit.
+void write_segregation_plots(RunFolder& folder, const std::vector<const CalibratedElement*>& shown) {
+  for (const auto* e : shown) {
+    const auto& run = e->provenance.value("mixing_run", nlohmann::json::object());
+    const auto& mix = run.value("mixing", nlohmann::json::object());
+    if (!mix.contains("N")) continue;
+    const auto N = mix["N"].get<std::vector<double>>();
+    for (const char* kind : sph::kTracerKinds) {
+      std::vector<double> S;
+      for (const auto& s : mix.at(kind).at("S_series")) S.push_back(s.is_number() ? s.get<double>() : std::nan(""));
+      const double floor = value_or_nan(mix.at(kind).at("segregation"), "S_random_mixture");
+      diag::write_segregation_curve(folder, fmt::format("segregation_{}_{}", e->name, kind),
+                                    fmt::format("{} {}", e->name, kind), N, S, sph::tracer_decay_fit(N, S, floor),
+                                    floor);
+    }
+  }
+}
+
 void write_calibration_plots(RunFolder& folder, std::span<const CalibratedElement> elements) {
   std::vector<const CalibratedElement*> shown;
   std::string names;
@@ -118,6 +137,7 @@ void write_calibration_plots(RunFolder& folder, std::span<const CalibratedElemen
                   layer(n, "1:7", "points", "1:5") + "unset multiplot\n",
               1000, 1100);
   write_mixing_plot(folder, shown);
+  write_segregation_plots(folder, shown);
 }
 
 }  // namespace tsesim::calib

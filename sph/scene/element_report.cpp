@@ -88,9 +88,12 @@ nlohmann::json element_run_summary(const std::string& element, const ElementScen
   if (c.mixing) {
     nlohmann::json mix;
     mix["tracer_time_s"] = r.mixing.tracer_time;
+    // The series too (a few kB), so that a cached run can still be plotted and refitted (NaN is written as null).
+    mix["N"] = r.mixing.N;
     for (int k = 0; k < 3; ++k)
       mix[kTracerKinds[k]] = {{"segregation", diag::segregation_json(r.mixing.last[k], r.mixing.rule, c.box_m)},
-                              {"decay_fit", diag::decay_fit_json(r.mixing.fits[k])}};
+                              {"decay_fit", diag::decay_fit_json(r.mixing.fits[k])},
+                              {"S_series", r.mixing.S[k]}};
     summary["mixing"] = mix;
   }
   return summary;

@@ -91,6 +91,12 @@ RunClock run_clock(const geometry::ElementGeometry& g, const ElementRunOptions& 
   return {tau, window, window / c.samples_per_window, steady};
 }
 
+diag::DecayFit tracer_decay_fit(std::span<const double> N, std::span<const double> S, double S_random) {
+  diag::DecayFitOptions fo;
+  fo.min_S = S_random;
+  return diag::fit_segregation_decay(N, S, fo);
+}
+
 ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const geometry::ElementGeometry& g,
                              const ElementRunOptions& o, const ElementRunControl& c, const StepObserver& observer,
                              const ElementCheckpointing& checkpoints) {
@@ -241,11 +247,8 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   }
   if (c.mixing) {
     r.mixing.snapshots = snapshots.snapshots();
-    for (int k = 0; k < 3 && r.mixing.N.size() >= 3; ++k) {
-      diag::DecayFitOptions fo;
-      fo.min_S = r.mixing.last[k].S_random;
-      r.mixing.fits[k] = diag::fit_segregation_decay(r.mixing.N, r.mixing.S[k], fo);
-    }
+    for (int k = 0; k < 3 && r.mixing.N.size() >= 3; ++k)
+      r.mixing.fits[k] = tracer_decay_fit(r.mixing.N, r.mixing.S[k], r.mixing.last[k].S_random);
   }
   for (std::size_t i = r.v.startup.index; i < run.density_deviation.size(); ++i)
     r.max_density_deviation = std::max(r.max_density_deviation, run.density_deviation[i]);

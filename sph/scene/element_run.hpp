@@ -11,6 +11,7 @@
 #include <array>
 #include <filesystem>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,10 @@ struct RunClock {
   bool steady;        // the flow is steady (conveying) rather than periodic (kneading)
 };
 RunClock run_clock(const geometry::ElementGeometry& g, const ElementRunOptions& o, const ElementRunControl& c);
+
+// The decay fit of one tracer's S against N, leaving out the samples at or below the random-mixture floor: what a
+// mixing run reports, and what a reader of its series (a calibration's plots) recomputes.
+diag::DecayFit tracer_decay_fit(std::span<const double> N, std::span<const double> S, double S_random);
 
 struct ElementRunResult {
   std::vector<double> t, v_star, p_star;

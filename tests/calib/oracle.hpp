@@ -34,8 +34,17 @@ inline nlohmann::json oracle_summary(const Oracle& o, double fz, bool mixing) {
     nlohmann::json m;
     const double k[3] = {0.02, 0.05, 0.03};
     const char* kinds[3] = {"axial", "cross", "quarter"};
-    for (int i = 0; i < 3; ++i)
-      m[kinds[i]] = {{"decay_fit", {{"k3", k[i]}, {"segments", {{{"k", 0.3}, {"k_stderr", 0.01}}, {{"k", k[i]}, {"k_stderr", 0.002}}}}}}};
+    // The series behind those fits: S = exp(-0.3 N) up to N = 1, then k per revolution, 20 samples per revolution.
+    std::vector<double> N;
+    for (int j = 0; j <= 40; ++j) N.push_back(0.05 * j);
+    m["N"] = N;
+    for (int i = 0; i < 3; ++i) {
+      std::vector<double> S;
+      for (double x : N) S.push_back(x <= 1.0 ? std::exp(-0.3 * x) : std::exp(-0.3 - k[i] * (x - 1.0)));
+      m[kinds[i]] = {{"decay_fit", {{"k3", k[i]}, {"segments", {{{"k", 0.3}, {"k_stderr", 0.01}}, {{"k", k[i]}, {"k_stderr", 0.002}}}}}},
+                     {"segregation", {{"S_random_mixture", 0.1}}},
+                     {"S_series", S}};
+    }
     s["mixing"] = m;
   }
   return s;

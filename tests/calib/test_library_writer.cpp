@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
+
+#include <fmt/format.h>
 
 #include "calib/calibration_plots.hpp"
 #include "calib/campaign.hpp"
@@ -179,8 +182,21 @@ TEST(CalibLibraryWriter, PlotsShowTheSimulatedElementsWithTheirData) {
   }
   EXPECT_EQ(blocks, 2);
   EXPECT_EQ(rows, 8);
+  // Fig. 4.6 from the mixing run's series, refitted: C15 has one (with a break at N = 1), K60 none.
+  for (const char* kind : {"axial", "cross", "quarter"}) {
+    std::ifstream seg(tmp.path() / "plots" / fmt::format("segregation_C15_{}.csv", kind));
+    std::string row, last;
+    int n = 0;
+    while (std::getline(seg, row)) last = row, ++n;
+    EXPECT_EQ(n, 42) << kind;  // header and 41 samples
+    double N = 0, S = 0, fit = 0;
+    ASSERT_EQ(std::sscanf(last.c_str(), "%lf,%lf,%lf", &N, &S, &fit), 3) << last;
+    EXPECT_DOUBLE_EQ(N, 2.0);
+    EXPECT_NEAR(fit / S, 1.0, 1e-9) << kind;  // the two segments fit exactly
+  }
+  EXPECT_FALSE(fs::exists(tmp.path() / "plots" / "segregation_K60_axial.csv"));
   if (!tsesim::gnuplot_available()) GTEST_SKIP() << "gnuplot not installed: scripts written, PNGs not rendered";
   for (const char* png : {"pressure_characteristic.png", "power_characteristic.png", "pumping_efficiency.png",
-                          "mixing_rates.png"})
+                          "mixing_rates.png", "segregation_C15_axial.png"})
     EXPECT_TRUE(fs::exists(tmp.path() / "plots" / png)) << png;
 }

@@ -127,6 +127,9 @@ TEST(CliElementOutput, MixingRunWritesTheSegregationSeriesTracerPicturesAndTheBo
     const auto rows = std::count(series.begin(), series.end(), '\n') - 1;
     EXPECT_GE(rows, 4) << series;
     EXPECT_LE(rows, 6) << series;
+    // The summary keeps the series, so that a cached run can be plotted again.
+    EXPECT_EQ(summary["mixing"]["N"].size(), static_cast<std::size_t>(rows));
+    EXPECT_EQ(summary["mixing"][kind]["S_series"].size(), static_cast<std::size_t>(rows));
     // The box lattice has faces on the tracers' cuts (x = a/2, z = 0 and 7.5 mm), so every box is pure at N = 0.
     std::istringstream lines(series);
     std::string header, first;
