@@ -1,4 +1,5 @@
 #include "calib/calibration_plots.hpp"
+#include "calib/element_calibration.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -69,44 +70,49 @@ void write_mixing_plot(RunFolder& folder, const std::vector<const CalibratedElem
   csv += "\n";
   bool any = false;
   for (const auto* e : shown) {
-    csv += e->name;
+    std::string row;
+    bool short_term = false;
     for (const char* kind : sph::kTracerKinds) {
-      const std::string key = fmt::format("k_{}", kind);
+      // The long-term rate where the run reached it, else its last (short-term) rate, marked on the label.
+      std::string key = fmt::format("k_{}", kind);
+      if (!e->mixing.contains(key) && e->mixing.contains(key + "_short_term")) {
+        key += "_short_term";
+        short_term = true;
+      }
       any = any || e->mixing.contains(key);
-      csv += fmt::format(",{},{}", cell(value_or_nan(e->mixing, key.c_str())),
+      row += fmt::format(",{},{}", cell(value_or_nan(e->mixing, key.c_str())),
                          cell(value_or_nan(e->mixing, (key + "_stderr").c_str())));
     }
-    csv += "\n";
+    csv += e->name + (short_term ? "*" : "") + row + "\n";
   }
   if (!any) return;
   folder.write_text("mixing_rates.csv", csv);
   render_plot(folder, "mixing_rates",
               "set datafile separator ','\nset datafile missing '?'\nset key top left autotitle columnhead\n"
               "set style data histograms\nset style histogram errorbars gap 2 lw 1\nset style fill solid 0.6 border -1\n"
-              "set yrange [0:*]\nset ylabel 'long-term segregation rate k (1/rev)'\n"
-              "set title 'distributive mixing: S = S0 exp(-k N), last segment of the decay fit'\n"
+              "set yrange [0:*]\nset ylabel 'segregation rate k (1/rev)'\n"
+              "set title \"distributive mixing: S = S0 exp(-k N), last segment of the decay fit\\n"
+              "* the run ended before long-term mixing: its last, short-term rate\"\n"
               "plot 'mixing_rates.csv' u 2:3:xtic(1) t 'axial', '' u 4:5 t 'cross', '' u 6:7 t 'quarter'\n");
 }
-
-}  // namespace
 
 // Thesis Fig. 4.6 for every element whose mixing run kept its series: log S against N with the decay fit.
 void write_segregation_plots(RunFolder& folder, const std::vector<const CalibratedElement*>& shown) {
   for (const auto* e : shown) {
-    const auto& run = e->provenance.value("mixing_run", nlohmann::json::object());
-    const auto& mix = run.value("mixing", nlohmann::json::object());
-    if (!mix.contains("N")) continue;
-    const auto N = mix["N"].get<std::vector<double>>();
+    const auto run = e->provenance.value("mixing_run", nlohmann::json::object());
+    const auto mix = run.value("mixing", nlohmann::json::object());
+    if (mix.empty()) continue;
     for (const char* kind : sph::kTracerKinds) {
-      std::vector<double> S;
-      for (const auto& s : mix.at(kind).at("S_series")) S.push_back(s.is_number() ? s.get<double>() : std::nan(""));
-      const double floor = value_or_nan(mix.at(kind).at("segregation"), "S_random_mixture");
+      const auto t = tracer_series(mix, kind);
+      if (!t) continue;
       diag::write_segregation_curve(folder, fmt::format("segregation_{}_{}", e->name, kind),
-                                    fmt::format("{} {}", e->name, kind), N, S, sph::tracer_decay_fit(N, S, floor),
-                                    floor);
+                                    fmt::format("{} {}", e->name, kind), t->N, t->S,
+                                    sph::tracer_decay_fit(t->N, t->S, t->S_random), t->S_random);
     }
   }
 }
+
+}  // namespace
 
 void write_calibration_plots(RunFolder& folder, std::span<const CalibratedElement> elements) {
   std::vector<const CalibratedElement*> shown;

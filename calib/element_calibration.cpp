@@ -8,6 +8,7 @@
 #include "calib/mirror.hpp"
 #include "calib/run_summary.hpp"
 #include "common/output.hpp"
+#include "sph/diagnostics/summary.hpp"
 #include "sph/scene/element_run.hpp"
 #include "tsesim_version.hpp"
 
@@ -33,20 +34,42 @@ double number_or_nan(const nlohmann::json& j, const char* key) {
 
 }  // namespace
 
+std::optional<TracerSeries> tracer_series(const nlohmann::json& mixing_summary, const std::string& kind) {
+  if (!mixing_summary.contains("N") || !mixing_summary.at(kind).contains("S_series")) return std::nullopt;
+  TracerSeries t;
+  t.N = mixing_summary["N"].get<std::vector<double>>();
+  for (const auto& s : mixing_summary[kind]["S_series"]) t.S.push_back(s.is_number() ? s.get<double>() : std::nan(""));
+  const double floor = number_or_nan(mixing_summary[kind].at("segregation"), "S_random_mixture");
+  t.S_random = std::isfinite(floor) ? floor : 0.0;
+  return t;
+}
+
 nlohmann::json mixing_rates(const nlohmann::json& mixing_summary, std::string& notes) {
   nlohmann::json k = nlohmann::json::object();
+  const auto note = [&](const std::string& s) { notes += (notes.empty() ? "" : " ") + s; };
   for (const char* kind : sph::kTracerKinds) {
-    const auto& segments = mixing_summary.at(kind).at("decay_fit").at("segments");
+    const auto series = tracer_series(mixing_summary, kind);
+    const nlohmann::json segments =
+        series ? diag::decay_fit_json(sph::tracer_decay_fit(series->N, series->S, series->S_random)).at("segments")
+               : mixing_summary.at(kind).at("decay_fit").at("segments");
     const double rate = segments.empty() ? std::nan("") : number_or_nan(segments.back(), "k");
     if (!(rate >= 0.0)) {
-      notes += fmt::format("{}k_{} left out: {}. ", notes.empty() ? "" : " ", kind,
-                           segments.empty() ? "its decay fit has no segment (mixed to the floor at once, or too few samples)"
-                                            : fmt::format("the long-term rate {:.3g} is not >= 0", rate));
+      note(fmt::format("k_{} left out: {}.", kind,
+                       segments.empty() ? "its decay fit has no segment (mixed to the floor at once, or too few samples)"
+                                        : fmt::format("the last rate {:.3g} is not >= 0", rate)));
       continue;
     }
-    k[fmt::format("k_{}", kind)] = rate;
+    // Long-term mixing is the slower decay after the short-term phases (thesis §4.2): a last segment that is
+    // not slower than the one before it, or the only one, is a tracer front still passing.
+    const bool long_term = segments.size() >= 2 && rate < number_or_nan(segments[segments.size() - 2], "k");
+    const std::string key = fmt::format("k_{}{}", kind, long_term ? "" : "_short_term");
+    if (!long_term)
+      note(fmt::format("k_{}: the run ended before long-term mixing (its last rate is not below the one before), "
+                       "so only k_{}_short_term, the last rate, which the 1-D model does not use.",
+                       kind, kind));
+    k[key] = rate;
     const double err = number_or_nan(segments.back(), "k_stderr");
-    if (std::isfinite(err)) k[fmt::format("k_{}_stderr", kind)] = err;
+    if (std::isfinite(err)) k[key + "_stderr"] = err;
   }
   return k;
 }

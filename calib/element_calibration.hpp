@@ -1,7 +1,9 @@
 #pragma once
 // One element of the library: its campaign's points fitted (characteristic_fit.hpp), the k values of its mixing
 // run, the geometry and the provenance; or, for a left-handed twin, all of that mirrored (mirror.hpp).
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -25,9 +27,21 @@ struct CalibratedElement {
 };
 
 // The library's k_<kind> is the long-term rate, the last segment of the decay fit (k3 in the thesis' words):
-// the 1-D model multiplies it by revolutions spent in the element, which are many. Kinds whose fit has no
-// segment or a negative rate are left out; `notes` says which and why.
+// the 1-D model multiplies it by revolutions spent in the element, which are many. Only a last segment slower than
+// the one before it is long-term; otherwise the run ended with a tracer front still passing, and the last rate is
+// kept as k_<kind>_short_term, which the 1-D model does not use. Kinds whose fit has no segment or a negative rate
+// are left out; `notes` says which and why.
+// With the series in `mixing_summary` (runs since they were kept) the decay is refitted (sph::tracer_decay_fit),
+// so that the library and the plots rest on today's fit; without, the run's own fit is taken.
 nlohmann::json mixing_rates(const nlohmann::json& mixing_summary, std::string& notes);
+
+// One tracer's S against N from a mixing run's summary (null S read as NaN), with its random-mixture floor;
+// nothing when the run did not keep its series.
+struct TracerSeries {
+  std::vector<double> N, S;
+  double S_random = 0.0;
+};
+std::optional<TracerSeries> tracer_series(const nlohmann::json& mixing_summary, const std::string& kind);
 
 // Fits the campaign of an element that finished (c.ok()). `settings` (speed, density, viscosity, run control)
 // goes into the provenance as given.

@@ -79,8 +79,11 @@ ElementSpec read_element(const Node& n) {
   e.ch = read_characteristic(n.object("characteristic"), e.hand);
   if (auto mix = n.object_if("mixing")) {
     for (const auto& [key, value] : mix->raw().items()) {
-      const bool stderr_key = key.size() > 7 && key.compare(key.size() - 7, 7, "_stderr") == 0;
-      if (stderr_key)
+      const auto ends_with = [&](std::string_view tail) {
+        return key.size() > tail.size() && key.compare(key.size() - tail.size(), tail.size(), tail) == 0;
+      };
+      // A short-term rate (a run that ended before long-term mixing) is documentation: no kind of its own.
+      if (ends_with("_stderr") || ends_with("_short_term"))
         mix->number(key, Range::non_negative());
       else if (key.rfind("k_", 0) == 0)
         e.mixing[key] = mix->number(key, Range::non_negative());

@@ -94,6 +94,12 @@ RunClock run_clock(const geometry::ElementGeometry& g, const ElementRunOptions& 
 diag::DecayFit tracer_decay_fit(std::span<const double> N, std::span<const double> S, double S_random) {
   diag::DecayFitOptions fo;
   fo.min_S = S_random;
+  // A segment spans half a revolution at least: S wobbles with the screws' period (1/3 or 1/2 revolution), and a
+  // shorter segment fits that wobble rather than a phase of mixing.
+  if (N.size() >= 2 && N.back() > N.front()) {
+    const double spacing = (N.back() - N.front()) / static_cast<double>(N.size() - 1);
+    fo.min_points = std::max<std::size_t>(fo.min_points, static_cast<std::size_t>(std::lround(0.5 / spacing)) + 1);
+  }
   return diag::fit_segregation_decay(N, S, fo);
 }
 

@@ -63,8 +63,9 @@ struct RunClock {
 };
 RunClock run_clock(const geometry::ElementGeometry& g, const ElementRunOptions& o, const ElementRunControl& c);
 
-// The decay fit of one tracer's S against N, leaving out the samples at or below the random-mixture floor: what a
-// mixing run reports, and what a reader of its series (a calibration's plots) recomputes.
+// The decay fit of one tracer's S against N, leaving out the samples at or below the random-mixture floor, with
+// segments of half a revolution at least: what a mixing run reports, and what a reader of its series (a
+// calibration's plots) recomputes.
 diag::DecayFit tracer_decay_fit(std::span<const double> N, std::span<const double> S, double S_random);
 
 struct ElementRunResult {

@@ -154,6 +154,14 @@ TEST(CalibLibraryWriter, ALibraryTheLoaderRejectsIsNotWrittenAndTheOldOneStays) 
 
 TEST(CalibLibraryWriter, MixingRatesAreTheLongTermSegmentsAndBadOnesAreLeftOut) {
   json m = oracle_summary(Oracle{"C15", 0.09, 9000, 0.3, 3000}, 0.0, true)["mixing"];
+  // With the series the decay is refitted: exact data, so exactly the rates they were made with.
+  std::string refit_notes;
+  const auto refit = mixing_rates(m, refit_notes);
+  EXPECT_NEAR(refit["k_axial"].get<double>(), 0.02, 1e-9) << refit.dump();
+  EXPECT_NEAR(refit["k_quarter"].get<double>(), 0.03, 1e-9) << refit.dump();
+  EXPECT_TRUE(refit_notes.empty()) << refit_notes;
+  // Without it (a run cached before the series were kept) the run's own fit counts.
+  m.erase("N");
   m["cross"]["decay_fit"]["segments"] = json::array();
   m["quarter"]["decay_fit"]["segments"][1]["k"] = -0.01;
   std::string notes;
@@ -164,6 +172,25 @@ TEST(CalibLibraryWriter, MixingRatesAreTheLongTermSegmentsAndBadOnesAreLeftOut) 
   EXPECT_FALSE(k.contains("k_quarter"));
   EXPECT_NE(notes.find("k_cross left out"), std::string::npos) << notes;
   EXPECT_NE(notes.find("k_quarter left out"), std::string::npos) << notes;
+}
+
+TEST(CalibLibraryWriter, ALastRateThatIsNotSlowerIsShortTermAndNotForTheModel) {
+  // A tracer front still passing: the decay speeds up (0.3 then 0.5), or a single segment says nothing of a
+  // later, slower phase. Neither is long-term mixing; the last rate is kept under another name.
+  json m = oracle_summary(Oracle{"C15", 0.09, 9000, 0.3, 3000}, 0.0, true)["mixing"];
+  m.erase("N");  // the run's own fit
+  m["axial"]["decay_fit"]["segments"][1]["k"] = 0.5;
+  m["cross"]["decay_fit"]["segments"] = json::array({{{"k", 0.2}, {"k_stderr", 0.01}}});
+  std::string notes;
+  const auto k = mixing_rates(m, notes);
+  EXPECT_FALSE(k.contains("k_axial"));
+  EXPECT_DOUBLE_EQ(k["k_axial_short_term"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(k["k_axial_short_term_stderr"].get<double>(), 0.002);
+  EXPECT_FALSE(k.contains("k_cross"));
+  EXPECT_DOUBLE_EQ(k["k_cross_short_term"].get<double>(), 0.2);
+  EXPECT_DOUBLE_EQ(k["k_quarter"].get<double>(), 0.03);  // 0.3 then 0.03: long-term
+  EXPECT_NE(notes.find("k_axial: the run ended before long-term mixing"), std::string::npos) << notes;
+  EXPECT_EQ(notes.find("k_quarter:"), std::string::npos) << notes;
 }
 
 TEST(CalibLibraryWriter, PlotsShowTheSimulatedElementsWithTheirData) {
