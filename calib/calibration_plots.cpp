@@ -71,7 +71,7 @@ void write_mixing_plot(RunFolder& folder, const std::vector<const CalibratedElem
   bool any = false;
   for (const auto* e : shown) {
     std::string row;
-    bool short_term = false;
+    bool short_term = false, has = false;
     for (const char* kind : sph::kTracerKinds) {
       // The long-term rate where the run reached it, else its last (short-term) rate, marked on the label.
       std::string key = fmt::format("k_{}", kind);
@@ -79,11 +79,13 @@ void write_mixing_plot(RunFolder& folder, const std::vector<const CalibratedElem
         key += "_short_term";
         short_term = true;
       }
-      any = any || e->mixing.contains(key);
+      has = has || e->mixing.contains(key);
       row += fmt::format(",{},{}", cell(value_or_nan(e->mixing, key.c_str())),
                          cell(value_or_nan(e->mixing, (key + "_stderr").c_str())));
     }
-    csv += e->name + (short_term ? "*" : "") + row + "\n";
+    // Only elements with a rate: gnuplot's histogram ends at a row of missing values.
+    if (has) csv += e->name + (short_term ? "*" : "") + row + "\n";
+    any = any || has;
   }
   if (!any) return;
   folder.write_text("mixing_rates.csv", csv);

@@ -30,8 +30,10 @@ void write_segregation_curve(RunFolder& folder, const std::string& stem, const s
     marks += fmt::format("set arrow from {0:.6g}, graph 0 to {0:.6g}, graph 1 nohead dt 3\n", b);
   const std::string floor_line =
       std::isfinite(S_random) ? fmt::format(", {:.6g} w l dt 2 lc rgb 'gray' t 'random mixture'", S_random) : "";
-  const std::string title =
-      fmt::format("{} tracer: k1 = {:.4g}, k2 = {:.4g}, k3 = {:.4g} per rev", tracer, fit.k1(), fit.k2(), fit.k3());
+  // The rates in the order of their segments: whether the last is long-term (k3) depends on it being the slower.
+  std::string rates;
+  for (const auto& seg : fit.segments) rates += fmt::format("{}{:.4g}", rates.empty() ? "" : ", then ", seg.k);
+  const std::string title = fmt::format("{} tracer: k = {} per rev", tracer, rates.empty() ? "not fitted" : rates);
   const std::string script = fmt::format(
       "set datafile separator ','\nset key top right\nset logscale y\nset xlabel 'revolutions N'\n"
       "set ylabel 'segregation S'\nset title '{}'\n{}"
