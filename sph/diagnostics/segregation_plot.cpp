@@ -32,7 +32,8 @@ void write_segregation_curve(RunFolder& folder, const std::string& stem, const s
       std::isfinite(S_random) ? fmt::format(", {:.6g} w l dt 2 lc rgb 'gray' t 'random mixture'", S_random) : "";
   // The rates in the order of their segments: whether the last is long-term (k3) depends on it being the slower.
   std::string rates;
-  for (const auto& seg : fit.segments) rates += fmt::format("{}{:.4g}", rates.empty() ? "" : ", then ", seg.k);
+  for (const auto& seg : fit.segments)
+    rates += fmt::format("{}{:.3g} ± {:.2g}", rates.empty() ? "" : ", then ", seg.k, seg.k_stderr);
   const std::string title = fmt::format("{} tracer: k = {} per rev", tracer, rates.empty() ? "not fitted" : rates);
   const std::string script = fmt::format(
       "set datafile separator ','\nset key top right\nset logscale y\nset xlabel 'revolutions N'\n"
