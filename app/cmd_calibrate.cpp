@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
+#include "app/element_numerics_options.hpp"
 #include "calib/calibration_plots.hpp"
 #include "calib/element_point_runner.hpp"
 #include "calib/element_selection.hpp"
@@ -91,6 +92,7 @@ class CalibrateCommand : public Command {
     sub.add_option("--overshoot", overshoot_, "Farthest operating point as a multiple of the back-flow dp* (a "
                                               "conveying element's plan aims beyond back-flow)")
         ->check(CLI::Range(1.01, 4.0));
+    add_element_numerics_options(sub, dt_factor_, cell_mm_, "a mixing run takes the full element", control_);
     sub.add_flag("--mixing", mixing_, "Run each element's mixing run (tracers) unless cached; without it the k values "
                                       "of cached mixing runs are kept");
     mixing_rev_opt_ = sub.add_option("--mixing-rev", mixing_rev_, "Revolutions of a mixing run after its tracers are set")
@@ -158,6 +160,8 @@ class CalibrateCommand : public Command {
       o.hold_free_volume = hold_free_volume_;
       o.density_diffusion_delta = diffusion_;
       o.dx = (dx_of.count(id) ? dx_of.at(id) : dx_mm_) * 1e-3;
+      o.dt_factor = dt_factor_;
+      o.cell_length = cell_mm_ * 1e-3;
       const auto& e = g.element();
       const bool neutral = calib::is_flow_neutral(
           e.type == geometry::ElementType::conveying ? calib::ElementKind::conveying : calib::ElementKind::kneading,
@@ -188,7 +192,7 @@ class CalibrateCommand : public Command {
     if (is_output_rank())
       spdlog::info("calibrating {} ({} simulated: {}) on {} rank(s); cache {}", fmt::join(sel.library, ", "),
                    sel.simulate.size(), fmt::join(sel.simulate, ", "), mpi_size(), cache_dir.string());
-    sph::ElementRunControl control;
+    sph::ElementRunControl control = control_;
     control.tolerance.relative = tol_;
     control.tolerance.absolute = tol_abs_vstar_;
     control.max_revolutions = max_rev_;
@@ -349,6 +353,8 @@ class CalibrateCommand : public Command {
   double tracer_start_rev_ = sph::ElementRunControl{}.tracer_start_revolutions;
   double box_mm_ = sph::ElementRunControl{}.box_m * 1e3;
   double checkpoint_min_ = 10.0;
+  double dt_factor_ = sph::ElementRunOptions{}.dt_factor, cell_mm_ = 0.0;
+  sph::ElementRunControl control_;  // the clocks of add_element_numerics_options; the rest is set in run()
   int points_ = 4;
   double overshoot_ = calib::PlanRule{}.overshoot;
   int extra_points_ = calib::PlanRule{}.extra_points;

@@ -10,6 +10,7 @@
 
 #include "app/command.hpp"
 #include "app/element_checkpoint_folder.hpp"
+#include "app/element_numerics_options.hpp"
 #include "common/errors.hpp"
 #include "common/output.hpp"
 #include "common/parallel.hpp"
@@ -101,11 +102,7 @@ class ElementCommand : public Command {
                    "rho_init/rho0 of a dense initial lattice (0: plain lattice at dx; <0: thesis Table 3.2 rho_0 / rho)");
     sub.add_flag("--hold-free-volume", o_.hold_free_volume,
                  "Plain lattice: particle mass rho0 V_free / N and sum m/rho held at V_free, so that the mean density stays rho0");
-    sub.add_option("--cell-length-mm", cell_mm_,
-                   "Simulated axial length [mm] (0: the shortest period; the full element with --mixing)")
-        ->check(CLI::NonNegativeNumber);
-    sub.add_option("--dt-factor", o_.dt_factor, "Factor on the smallest time-step limit (Eqs. 3.23-3.25)")
-        ->check(CLI::Range(1e-3, 1.0));
+    add_element_numerics_options(sub, o_.dt_factor, cell_mm_, "the full element with --mixing", c_);
     sub.add_option("--dt-s", o_.fixed_dt, "Fixed time step [s] (0: from the limits)")->check(CLI::NonNegativeNumber);
     sub.add_option("--kernel", kernel_, "SPH kernel")->check(CLI::IsMember({"cubic_spline", "wendland_c2"}));
     sub.add_option("--wall-table", o_.wall_table_spacing_over_dx,
@@ -122,12 +119,6 @@ class ElementCommand : public Command {
     sub.add_option("--max-rev", c_.max_revolutions, "Revolutions at most (characteristic run)")->check(CLI::PositiveNumber);
     sub.add_option("--min-rev", c_.min_revolutions, "Revolutions at least before stopping on convergence")
         ->check(CLI::NonNegativeNumber);
-    sub.add_option("--min-tau", c_.min_relaxation_times,
-                   "Viscous relaxation times tau = rho H^2/(pi^2 eta) at least before stopping on convergence")
-        ->check(CLI::NonNegativeNumber);
-    sub.add_option("--window-tau", c_.window_relaxation_times,
-                   "Averaging window of a conveying element's steady flow, in tau (kneading: the geometric period)")
-        ->check(CLI::PositiveNumber);
     sub.add_option("--tol", c_.tolerance.relative, "Stop when stderr/|mean| of V* and P* is below this")
         ->check(CLI::PositiveNumber);
     sub.add_option("--tol-abs-vstar", c_.tolerance.absolute, "Or when stderr(V*) is below this (for V* near 0)")

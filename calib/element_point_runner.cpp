@@ -22,7 +22,7 @@ ElementPointRunner::Point& ElementPointRunner::point(std::size_t task, double fz
   const auto& e = elements_.at(task);
   sph::ElementRunOptions o = e.options;
   o.fz = fz;
-  o.cell_length = mixing ? e.geometry.derived().length : 0.0;
+  o.cell_length = mixing ? e.geometry.derived().length : e.options.cell_length;
   sph::ElementRunControl c = control_;
   c.mixing = mixing;
   // A cache lookup needs the scene's spacing, cell and pressures, not its particles packed: it skips the packing,

@@ -17,7 +17,7 @@ namespace tsesim::calib {
 struct ElementRunSetup {
   std::string element;  // <machine>/<ID>, what the cache inputs name
   geometry::ElementGeometry geometry;
-  sph::ElementRunOptions options;  // fz and cell_length are set per point
+  sph::ElementRunOptions options;  // fz is set per point, and cell_length for a mixing run (the full element)
 };
 
 // Where a run writes its checkpoints (sph/scene/element_run_checkpoint.hpp): <root>/<its cache file's stem>/, every

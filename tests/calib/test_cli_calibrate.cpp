@@ -46,6 +46,9 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
       {"--elements C15 --viscosity-Pa-s 0", "--viscosity-Pa-s"},
       {"--elements C15 --box-mm -0.5", "--box-mm"},
       {"--elements C15 --overshoot 0.9", "--overshoot"},  // the farthest point must lie beyond back-flow
+      {"--elements C15 --dt-factor 1.5", "--dt-factor"},   // beyond the stability limit
+      {"--elements C15 --cell-length-mm -5", "--cell-length-mm"},
+      {"--elements C15 --window-tau 0", "--window-tau"},
   };
   for (const auto& [args, message] : refused) {
     const auto r = run_tsesim("calibrate --machine nano16 " + args + " -o " + tmp.path().string());
@@ -55,7 +58,7 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
   // The plan and mixing options parse: the error is then the unknown element's.
   const auto parsed = run_tsesim("calibrate --machine nano16 --elements C99 --extra-points 0 --element-extra-points "
                                  "C99=0 --mixing-rev 1.5 --tol-abs-vstar 1e-3 --tracer-start-rev 0.1 --box-mm 0.8 --cached-only "
-                                 "--viscosity-Pa-s 0.3 -o " +
+                                 "--viscosity-Pa-s 0.3 --dt-factor 0.5 --cell-length-mm 15 --window-tau 3 --min-tau 5 -o " +
                                  tmp.path().string());
   EXPECT_NE(parsed.output.find("\"C99\" is not in the catalog"), std::string::npos) << parsed.output;
 }

@@ -12,12 +12,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-ElementPointRunner wide_c15_runner(PointCheckpoints checkpoints) {
+ElementPointRunner wide_c15_runner(PointCheckpoints checkpoints, double cell_length = 0.0) {
   ElementRunSetup e{"wide/C15",
                     geometry::ElementGeometry::load(std::string(TSESIM_SOURCE_DIR) + "/tests/sph/data/wide_C15.json"),
                     {}};
   e.options.dx = 0.5e-3;
   e.options.packing_steps = 100;
+  e.options.cell_length = cell_length;
   sph::ElementRunControl c;
   c.max_revolutions = 0.0008;  // about 40 steps
   return ElementPointRunner({e}, c, std::move(checkpoints));
@@ -35,6 +36,21 @@ TEST(ElementPointRunner, CheckpointsChangeNothingAndAFinishedRunLeavesNone) {
   EXPECT_FALSE(b.contains("resumed_from_checkpoint"));
   EXPECT_TRUE(!fs::exists(root) || fs::is_empty(root)) << "a finished run's checkpoint folder is removed";
   fs::remove_all(root);
+}
+
+// A campaign's cell length (calibrate --cell-length-mm) is that of its characteristic runs; a mixing run takes the
+// full element whatever it says, since tracers set over a shorter cell would mix with their own periodic images.
+TEST(ElementPointRunner, TheCellLengthIsTheCharacteristicRunsAndAMixingRunTakesTheFullElement) {
+  const double element_mm = geometry::ElementGeometry::load(std::string(TSESIM_SOURCE_DIR) + "/tests/sph/data/wide_C15.json")
+                                .derived().length * 1e3;
+  auto shortest = wide_c15_runner({});
+  auto longer = wide_c15_runner({}, 1e-3 * element_mm);
+  const double shortest_mm = shortest.inputs(0, 0.0, false).at("cell_length_mm").get<double>();
+  ASSERT_LT(shortest_mm, 0.75 * element_mm) << "the wide C15's shortest period is a fraction of the element";
+  // The scene rounds the cell to whole spacings (0.5 mm here).
+  EXPECT_NEAR(longer.inputs(0, 0.0, false).at("cell_length_mm").get<double>(), element_mm, 0.5);
+  EXPECT_NEAR(shortest.inputs(0, 0.0, true).at("cell_length_mm").get<double>(), element_mm, 0.5);
+  EXPECT_NEAR(longer.inputs(0, 0.0, true).at("cell_length_mm").get<double>(), element_mm, 0.5);
 }
 
 }  // namespace
