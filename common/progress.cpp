@@ -30,6 +30,13 @@ Progress::Pace Progress::pace(double done_before, double done, double total, dou
   return {rate, rate > 0 ? (total - done) / rate : NAN};
 }
 
+std::string Progress::eta_text(Pace pace, double done, double total, double earliest, const std::string& unit) {
+  if (std::isfinite(earliest) && done < earliest && earliest < total && pace.rate > 0)
+    return fmt::format("ETA {} if it converges at {:.4g} {}, {} at most", format_duration((earliest - done) / pace.rate),
+                       earliest, unit, format_duration(pace.eta_s));
+  return fmt::format("ETA {}", format_duration(pace.eta_s));
+}
+
 Progress::Progress(std::string label, double total, std::string unit)
     : label_(std::move(label)),
       unit_(std::move(unit)),
@@ -64,9 +71,10 @@ void Progress::finish() {
 void Progress::draw(double done, bool final) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   const double frac = total_ > 0 ? std::clamp(done / total_, 0.0, 1.0) : 1.0;
-  const auto [rate, eta] = pace(done_before_, done, total_, elapsed);
-  const std::string tail = final ? fmt::format("done in {}", format_duration(elapsed))
-                                 : fmt::format("ETA {}", format_duration(eta));
+  const Pace p = pace(done_before_, done, total_, elapsed);
+  const double rate = p.rate;
+  const std::string tail =
+      final ? fmt::format("done in {}", format_duration(elapsed)) : eta_text(p, done, total_, earliest_, unit_);
   if (tty_) {
     constexpr int width = 30;
     const int filled = static_cast<int>(frac * width);

@@ -2,6 +2,7 @@
 // Progress of a long run: a bar with rate and ETA on a terminal, a plain line every few seconds otherwise,
 // nothing with --quiet. Updates are cheap (a clock read), so callers may call update() every step.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -18,6 +19,9 @@ class Progress {
   void update(double done);
   // A run resumed at `done`: its rate and ETA count only what is done from here on.
   void resumed_at(double done) { done_before_ = done; }
+  // A run that may stop before `total` once it has converged (an element run's averages): while `done` is short of
+  // `earliest`, the line shows the ETA to that point too, since the one to `total` is only the worst case.
+  void may_stop_at(double earliest) { earliest_ = earliest; }
   // Prints the final line (and a newline on a terminal).
   void finish();
 
@@ -30,12 +34,15 @@ class Progress {
     double rate, eta_s;
   };
   static Pace pace(double done_before, double done, double total, double elapsed_s);
+  // The ETA part of a line at `pace` (to `total`), and first the one to `earliest` while that lies ahead (NaN: no
+  // earlier stop).
+  static std::string eta_text(Pace pace, double done, double total, double earliest, const std::string& unit);
 
  private:
   void draw(double done, bool final);
 
   std::string label_, unit_;
-  double total_, done_before_ = 0.0;
+  double total_, done_before_ = 0.0, earliest_ = NAN;
   bool tty_, finished_ = false;
   std::FILE* out_;
   std::chrono::steady_clock::time_point t0_, last_draw_;

@@ -135,6 +135,7 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
                                                                           : c.max_revolutions,
                     "rev");
   if (resumed) progress.resumed_at(sim.time() * o.speed_rps);
+  if (!c.mixing) progress.may_stop_at(t_min * o.speed_rps);
   SegregationSampler sampler(scene, g, c);
   r.mixing.rule = sampler.rule();
   const double seg_dt = rev_time / c.segregation_samples_per_revolution;

@@ -39,6 +39,15 @@ TEST(Progress, FormatsDurations) {
   EXPECT_EQ(tsesim::Progress::format_duration(-1), "--:--");
 }
 
+TEST(Progress, TheEtaNamesTheEarliestStopWhileItLiesAhead) {
+  // 0.01 rev/s, at 0.02 or 0.06 of a run that may stop at 0.05 and runs at most 2 revolutions.
+  using tsesim::Progress;
+  const auto at = [](double done) { return Progress::pace(0.0, done, 2.0, 100.0 * done); };
+  EXPECT_EQ(Progress::eta_text(at(0.02), 0.02, 2.0, 0.05, "rev"), "ETA 0:03 if it converges at 0.05 rev, 3:18 at most");
+  EXPECT_EQ(Progress::eta_text(at(0.06), 0.06, 2.0, 0.05, "rev"), "ETA 3:14");
+  EXPECT_EQ(Progress::eta_text(at(0.02), 0.02, 2.0, NAN, "rev"), "ETA 3:18");
+}
+
 TEST(Progress, AResumedRunsRateCountsOnlyWhatWasDoneSinceTheResume) {
   // Resumed at 0.36 of 2 revolutions, 0.04 done in 100 s: 4e-4 rev/s and 4,000 s left, not 0.004 rev/s.
   const auto p = tsesim::Progress::pace(0.36, 0.40, 2.0, 100.0);
