@@ -28,6 +28,13 @@ int error_dof(const config::Node& n, const char* series) {
 RunPoint read_run_point(const config::Node& s) {
   RunPoint p;
   p.fz = s.number("fz_m_s2");
+  // A run that averaged no whole period after its start-up has no V* or P* (null in its summary).
+  for (const char* key : {"V_star", "P_star"}) {
+    const nlohmann::json v = s.raw().value(key, nlohmann::json(0.0));
+    if (v.is_null() || (v.is_number() && !std::isfinite(v.get<double>())))
+      s.fail(key, "no value: the run averaged no whole period after its start-up; give it more revolutions "
+                  "(--max-rev)");
+  }
   p.v_star = s.number("V_star");
   p.v_star_stderr = error_or_unknown(s, "V_star_stderr");
   p.dp_star = s.number("dp_star");

@@ -13,6 +13,7 @@
 // batch means and the standard error is their standard deviation over sqrt(periods). Samples are taken as equally
 // spaced in time, so a period's mean is the plain mean of its samples.
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -28,8 +29,10 @@ struct Startup {
 Startup detect_startup(std::span<const double> t, std::span<const double> y, std::size_t batch = 5);
 
 struct PeriodAverage {
-  double mean = 0.0;
-  double stderr_mean = 0.0;  // infinite with fewer than two periods
+  // NaN without a whole period: a run too short to average has no value, not a zero that a fit would take for a
+  // measurement with no error.
+  double mean = std::numeric_limits<double>::quiet_NaN();
+  double stderr_mean = std::numeric_limits<double>::infinity();  // infinite with fewer than two periods
   std::size_t periods = 0;
   double t_begin = 0.0, t_end = 0.0;  // the window actually averaged
   std::vector<double> period_means;

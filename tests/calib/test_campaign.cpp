@@ -2,6 +2,7 @@
 
 #include <barrier>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -174,6 +175,24 @@ TEST(CalibCampaign, AnUnstableRunStopsItsElementOnly) {
   EXPECT_EQ(out[0].points.size(), 1u);  // f_z = 0 ran; the failed probe is not a point
   EXPECT_TRUE(out[1].ok());
   EXPECT_EQ(out[1].points.size(), 4u);
+}
+
+TEST(CalibCampaign, ARunWithNoAveragedValueFailsItsElementAndIsNotCached) {
+  // What a run too short for one whole period after its start-up reports: V* and P* NaN (diag::PeriodAverage).
+  TempDir tmp;
+  OracleRunner r{{c15()}};
+  PointRunner p = r.runner();
+  const auto run = p.run;
+  p.run = [&](std::size_t t, double fz, bool m) {
+    auto s = run(t, fz, m);
+    s["V_star"] = std::numeric_limits<double>::quiet_NaN();
+    return s;
+  };
+  const auto out = run_campaign(tasks_of(r.oracles), {}, RunCache(tmp.path()), p, {});
+  EXPECT_FALSE(out[0].ok());
+  EXPECT_NE(out[0].message.find("/V_star: no value: the run averaged no whole period"), std::string::npos)
+      << out[0].message;
+  EXPECT_EQ(files_in(tmp.path()), 0u);
 }
 
 TEST(CalibCampaign, ACorruptCacheEntryIsRejectedNamingTheFile) {

@@ -31,8 +31,10 @@ TEST(ElementPointRunner, CheckpointsChangeNothingAndAFinishedRunLeavesNone) {
   auto checkpointed = wide_c15_runner({root, 0.0});
   const auto a = plain.run(0, 50.0, false), b = checkpointed.run(0, 50.0, false);
   ASSERT_GT(a.at("steps").get<long>(), 10);
-  for (const char* key : {"steps", "revolutions", "V_star", "P_star", "dp_star", "max_density_deviation"})
-    EXPECT_EQ(a.at(key), b.at(key)) << key;
+  // Compared as text: 40 steps average no whole period, so V* and P* are NaN (null) in both.
+  for (const char* key : {"steps", "revolutions", "V_star", "P_star", "dp_star", "max_density_deviation",
+                          "V_star_series", "P_star_series"})
+    EXPECT_EQ(a.at(key).dump(), b.at(key).dump()) << key;
   EXPECT_FALSE(b.contains("resumed_from_checkpoint"));
   EXPECT_TRUE(!fs::exists(root) || fs::is_empty(root)) << "a finished run's checkpoint folder is removed";
   fs::remove_all(root);

@@ -50,6 +50,16 @@ TEST(DiagnosticsTimeAverage, WholePeriodsCancelARippleExactly) {
   EXPECT_NEAR(b.mean, 2.0, 1e-12);
 }
 
+TEST(DiagnosticsTimeAverage, ASeriesShorterThanOnePeriodHasNoMean) {
+  // Not a zero with no error, which a fit would take as an exact measurement: no value at all.
+  const double T = 0.1;
+  const auto s = synthetic(2.0, 0.0, 1.0, 0.5, T, 0.0, 40, 1, 1);  // one sample short of a whole period
+  const auto a = average_whole_periods(s.t, s.y, 0.0, T);
+  EXPECT_EQ(a.periods, 0u);
+  EXPECT_TRUE(std::isnan(a.mean));
+  EXPECT_TRUE(std::isinf(a.stderr_mean));
+}
+
 TEST(DiagnosticsTimeAverage, StandardErrorOfWhiteNoiseMatchesTheory) {
   // With white noise σ and m samples per period the period means scatter by σ/sqrt(m); the reported stderr over K
   // periods estimates σ/sqrt(mK) with a relative spread of 1/sqrt(2(K-1)) = 5 % for K = 200.
