@@ -40,6 +40,7 @@ json read_json(const fs::path& p) {
 class CalibrateCommand : public Command {
  public:
   void configure(CLI::App& sub) override {
+    sub_ = &sub;
     sub.add_option("--machine", machine_, "Machine (configs/machines/<name>.json), e.g. nano16")->required();
     sub.add_option("--elements", elements_, "Elements to calibrate, comma separated; <ID>-LH is derived from <ID> "
                                             "by mirror symmetry (default: the machine's whole catalog)")
@@ -52,7 +53,7 @@ class CalibrateCommand : public Command {
         ->capture_default_str();
     sub.add_option("--output", output_, "Library file (default configs/library/<machine>.json)");
     sub.add_option("-o,--plots-dir", plots_, "Folder for plots and run.json (default out/calibrate-<machine>)");
-    dx_opt_ = sub.add_option("--dx-mm", dx_mm_, "Particle spacing [mm]")->check(CLI::PositiveNumber);
+    sub.add_option("--dx-mm", dx_mm_, "Particle spacing [mm]")->check(CLI::PositiveNumber);
     sub.add_option("--element-dx-mm", element_dx_, "Spacing of one element, ID=MM (repeatable), e.g. C15-SG=0.10");
     sub.add_option("--sound-speed-m-s", sound_speed_, "Artificial speed of sound c [m/s]")->check(CLI::PositiveNumber);
     sub.add_option("--viscosity-Pa-s", viscosity_,
@@ -73,13 +74,13 @@ class CalibrateCommand : public Command {
     sub.add_option("--max-density-deviation", max_density_deviation_,
                    "Stop a run when max |rho/rho0 - 1| over the particles exceeds this (a guard, not a run input)")
         ->check(CLI::Range(0.01, 1.0));
-    tol_opt_ = sub.add_option("--tol", tol_, "Stop a run when stderr/|mean| of V* and P* is below this")
+    sub.add_option("--tol", tol_, "Stop a run when stderr/|mean| of V* and P* is below this")
                    ->check(CLI::PositiveNumber);
     sub.add_option("--tol-abs-vstar", tol_abs_vstar_, "Or when stderr(V*) is below this (for V* near 0)")
         ->check(CLI::NonNegativeNumber);
-    rev_opt_ = sub.add_option("--max-rev", max_rev_, "Revolutions at most per characteristic run")
+    sub.add_option("--max-rev", max_rev_, "Revolutions at most per characteristic run")
                    ->check(CLI::PositiveNumber);
-    points_opt_ = sub.add_option("--points", points_, "Operating points per element (at least 3 for a conveying "
+    sub.add_option("--points", points_, "Operating points per element (at least 3 for a conveying "
                                                       "element, 2 for a flow-neutral one)")
                       ->check(CLI::Range(2, 20));
     sub.add_option("--element-points", element_points_,
@@ -95,7 +96,7 @@ class CalibrateCommand : public Command {
     add_element_numerics_options(sub, dt_factor_, cell_mm_, "a mixing run takes the full element", control_);
     sub.add_flag("--mixing", mixing_, "Run each element's mixing run (tracers) unless cached; without it the k values "
                                       "of cached mixing runs are kept");
-    mixing_rev_opt_ = sub.add_option("--mixing-rev", mixing_rev_, "Revolutions of a mixing run after its tracers are set")
+    sub.add_option("--mixing-rev", mixing_rev_, "Revolutions of a mixing run after its tracers are set")
                           ->check(CLI::PositiveNumber);
     sub.add_option("--box-mm", box_mm_, "Edge of a mixing run's cubic segregation sample boxes [mm] (about 3 dx or "
                                          "more, so that a box holds some 27 particles)")
@@ -104,8 +105,9 @@ class CalibrateCommand : public Command {
                    "Revolutions of a mixing run before its tracers are set (later, up to twice this, while the flow "
                    "has not converged)")
         ->check(CLI::NonNegativeNumber);
-    sub.add_flag("--quick", quick_, "Coarse and loose, for trying things: dx 0.3 mm, tol 0.1, 0.5 rev, 3 points, "
-                                    "1 mixing rev; writes under out/, never the shipped library");
+    sub.add_flag("--quick", quick_, "Coarse and loose, for trying things: the NANO16 library's numerics (dx 0.4 mm, "
+                                    "p_bg 5000 Pa, free volume held, delta-SPH 0.1, guard 0.25, tol-abs-vstar 1e-3), tol 0.1, "
+                                    "0.5 rev, 3 points, 1 mixing rev; writes under out/, never the shipped library");
     sub.add_flag("--cached-only", cached_only_,
                  "Fit and write from the run cache alone: an element whose plan needs a run that is not cached fails "
                  "(nothing is simulated)");
@@ -296,13 +298,22 @@ class CalibrateCommand : public Command {
     return f == calib::Failure::unstable ? kExitUnstable : f == calib::Failure::input ? kExitInputError : 1;
   }
 
+  // --quick is the cheapest point of the C15 front of `bench/run_benchmarks --only element` that every NANO16
+  // element has run with: the library's numerics at dx = 0.4 mm (12.7 % from dx = 0.25 mm at 1.2e8 particle-steps,
+  // where dx = 0.3 mm with the thesis' p_bg and plain continuity was 22.6 % at 4.8e8), loose and short.
   void apply_quick() {
     if (!quick_) return;
-    if (!dx_opt_->count()) dx_mm_ = 0.3;
-    if (!tol_opt_->count()) tol_ = 0.1;
-    if (!rev_opt_->count()) max_rev_ = 0.5;
-    if (!points_opt_->count()) points_ = 3;
-    if (!mixing_rev_opt_->count()) mixing_rev_ = 1.0;
+    const auto unset = [this](const char* name) { return sub_->get_option(name)->count() == 0; };
+    if (unset("--dx-mm")) dx_mm_ = 0.4;
+    if (unset("--pbg-Pa")) pbg_ = 5000.0;
+    hold_free_volume_ = true;
+    if (unset("--density-diffusion")) diffusion_ = 0.1;
+    if (unset("--max-density-deviation")) max_density_deviation_ = 0.25;
+    if (unset("--tol-abs-vstar")) tol_abs_vstar_ = 1e-3;
+    if (unset("--tol")) tol_ = 0.1;
+    if (unset("--max-rev")) max_rev_ = 0.5;
+    if (unset("--points")) points_ = 3;
+    if (unset("--mixing-rev")) mixing_rev_ = 1.0;
   }
 
   // ID=VALUE pairs of a repeatable per-element option, VALUE positive (or zero, where `zero_allowed`).
@@ -359,8 +370,7 @@ class CalibrateCommand : public Command {
   double overshoot_ = calib::PlanRule{}.overshoot;
   int extra_points_ = calib::PlanRule{}.extra_points;
   bool mixing_ = false, quick_ = false, partial_ = false, check_mirror_ = false, cached_only_ = false;
-  CLI::Option *dx_opt_ = nullptr, *tol_opt_ = nullptr, *rev_opt_ = nullptr, *points_opt_ = nullptr,
-              *mixing_rev_opt_ = nullptr;
+  CLI::App* sub_ = nullptr;  // to tell the options given from the defaults (--quick)
 };
 
 }  // namespace

@@ -7,13 +7,25 @@
 # Spacings of the C15 front, the finest first (it is the reference). 0.25 and 0.4 mm are in the shipped cache.
 element_c15_spacings() { if [ "$MODE" = full ]; then echo "0.25 0.3 0.4"; else echo "0.25 0.4"; fi; }
 
-# The shipped library's run settings (README "Status"): the C15 plan with three points and no extras.
+# The shipped library's run settings (README "Status"): the C15 plan with three points and no extras, written to
+# DIR/lib_NAME.json; further arguments change one setting (the sweeps).
 element_c15_calibrate() {
-  local dx=$1 dir=$2 only=$3
+  local dx=$1 dir=$2 name=$3 only=$4
+  shift 4
   # shellcheck disable=SC2086 # $only is one flag or nothing
   "$TSESIM" -q -j1 calibrate --machine nano16 --elements C15 --points 3 --extra-points 0 --dx-mm "$dx" --pbg-Pa 5000 \
-    --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25 --tol-abs-vstar 1e-3 $only \
-    --cache "$dir/runs" --output "$dir/lib_$dx.json" -o "$dir/cal_$dx"
+    --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25 --tol-abs-vstar 1e-3 $only "$@" \
+    --cache "$dir/runs" --output "$dir/lib_$name.json" -o "$dir/cal_$name"
+}
+
+# points,A1,A2,B1,B2,revolutions,wall_s,particle_steps of the one element of a library file. Particle-steps
+# (particles x revolutions / (n dt)) are the cost that does not depend on how busy the machine was.
+element_c15_line() {
+  json_csv "$1" /elements/0/characteristic/points /elements/0/characteristic/A1 /elements/0/characteristic/A2 \
+    /elements/0/characteristic/B1 /elements/0/characteristic/B2 /elements/0/provenance/simulated_revolutions \
+    /elements/0/provenance/wall_time_s /elements/0/provenance/particles /elements/0/provenance/dt_s/min \
+    /elements/0/provenance/settings/speed_rpm |
+    awk -F, -v OFS=, '{ ps = $8 * $6 / ($10 / 60 * $9); NF = 7; print $0, sprintf("%.4g", ps) }'
 }
 
 # Largest relative error of A1, A2, B1, B2 (fields 2-5 of a line points,A1,A2,B1,B2,...) against a reference line:
@@ -33,18 +45,16 @@ element_c15_front() {
   [ "$MODE" = full ] || only=--cached-only
   for dx in $(element_c15_spacings); do
     bench_note "element: C15 characteristic at dx = $dx mm${only:+ (cached runs only)}"
-    if ! element_c15_calibrate "$dx" "$dir" "$only" >"$dir/.calibrate.log" 2>&1; then
+    if ! element_c15_calibrate "$dx" "$dir" "$dx" "$only" >"$dir/.calibrate.log" 2>&1; then
       record_failure "element: C15 at dx = $dx mm: calibrate failed: $(grep -m3 error "$dir/.calibrate.log" | tr '\n' ' ')"
       continue
     fi
-    line=$(json_csv "$dir/lib_$dx.json" /elements/0/characteristic/points /elements/0/characteristic/A1 \
-      /elements/0/characteristic/A2 /elements/0/characteristic/B1 /elements/0/characteristic/B2 \
-      /elements/0/provenance/simulated_revolutions /elements/0/provenance/wall_time_s)
-    [ -n "$ref" ] || ref=$line
+    line=$(element_c15_line "$dir/lib_$dx.json")
+    if [ -z "$ref" ]; then ref=$line; ELEMENT_REFERENCE="$dx,$line"; fi
     rows+="$dx,$line,$(element_errors "$ref" "$line")"$'\n'
   done
   rm -f "$dir/.calibrate.log"
-  printf 'dx_mm,points,A1,A2,B1,B2,revolutions,wall_s,err_A1_pct,err_A2_pct,err_B1_pct,err_B2_pct,err_max_pct\n%s' \
+  printf 'dx_mm,points,A1,A2,B1,B2,revolutions,wall_s,particle_steps,err_A1_pct,err_A2_pct,err_B1_pct,err_B2_pct,err_max_pct\n%s' \
     "$rows" | write_atomic "$csv"
   {
     gp_header element_c15
@@ -53,8 +63,8 @@ set title 'C15 characteristic: largest error of A1, A2, B1, B2 against the fines
 set xlabel 'wall time of the runs [s] (1 thread)'
 set ylabel 'largest error [%]'
 set logscale x
-plot 'element_c15.csv' skip 1 using 8:13 with points pt 7 ps 1.5 notitle, \
-     '' skip 1 using 8:13:(sprintf('dx = %g mm', $1)) with labels offset 0,1.2 notitle
+plot 'element_c15.csv' skip 1 using 8:14 with points pt 7 ps 1.5 notitle, \
+     '' skip 1 using 8:14:(sprintf('dx = %g mm', $1)) with labels offset 0,1.2 notitle
 GP
   } | write_atomic "$OUT/element_c15.gp"
   render_png "$OUT" element_c15
@@ -71,26 +81,110 @@ copy of the shipped run cache${only:+ with \`--cached-only\`}: $how (1 thread). 
 of its spacing, so a spacing may fit more than three points. Errors are against the finest spacing,
 $(element_c15_spacings | cut -d' ' -f1) mm. Plot: \`element_c15.png\`.
 
-| dx [mm] | points | A1 | A2 | B1 | B2 | revolutions | wall time [s] | A1 err [%] | A2 err [%] | B1 err [%] | B2 err [%] |
+| dx [mm] | points | A1 | A2 | B1 | B2 | revolutions | wall time [s] | particle-steps | A1 err [%] | A2 err [%] | B1 err [%] | B2 err [%] |
+| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
+EOF
+  awk -F, 'NR > 1 { printf "| %s | %s | %.4g | %.4g | %.4g | %.4g | %.3g | %.0f | %.3g | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13 }' "$csv"
+  echo
+}
+
+# One setting of the library's C15 plan changed at a time, at the library's spacing (DESIGN.md §7 ideas 1-4): the
+# cell, the speed of sound, the time-step factor and the clocks of steady-state detection and averaging. NAME|ARGS,
+# no commas (they become CSV fields). ARGS after "plain:" replace the library's settings instead of adding to them:
+# calibrate --quick, and the --quick of sitting 11 that the front replaced.
+element_sweep_variants() {
+  cat <<'EOF'
+library settings|
+c = 10 m/s|--sound-speed-m-s 10
+c = 40 m/s|--sound-speed-m-s 40
+time-step factor 0.5|--dt-factor 0.5
+cell 15 mm (whole element)|--cell-length-mm 15
+window 1 tau|--window-tau 1
+window 4 tau|--window-tau 4
+steady after 20 tau|--min-tau 20
+calibrate --quick|plain: --quick
+old --quick: dx 0.3 mm and thesis numerics|plain: --dx-mm 0.3 --tol 0.1 --max-rev 0.5 --points 3
+EOF
+}
+
+# Their runs are cached in bench/element_runs/nano16 (the library settings' in the shipped cache): the quick suite
+# refits them, --full runs what is missing (about 25 min on 1 thread for all).
+element_c15_sweeps() {
+  local dx=0.4 dir="$OUT/element_sweeps" csv="$OUT/element_sweeps.csv" only="" base="" line rows="" n=0 name args
+  if [ -z "${ELEMENT_REFERENCE:-}" ]; then
+    record_failure "element sweep: no reference (the C15 front above failed)"
+    return
+  fi
+  rm -rf "$dir"
+  mkdir -p "$dir/runs"
+  cp -f "$REPO"/configs/library/runs/nano16/C15_*.json "$REPO"/bench/element_runs/nano16/C15_*.json "$dir/runs/"
+  [ "$MODE" = full ] || only=--cached-only
+  while IFS='|' read -r name args; do
+    n=$((n + 1))
+    bench_note "element: C15 at dx = $dx mm, $name${only:+ (cached runs only)}"
+    # shellcheck disable=SC2086 # $args is a list of options, $only one flag or nothing
+    if ! if [ "${args#plain:}" != "$args" ]; then
+      "$TSESIM" -q -j1 calibrate --machine nano16 --elements C15 ${args#plain:} $only --cache "$dir/runs" \
+        --output "$dir/lib_v$n.json" -o "$dir/cal_v$n"
+    else element_c15_calibrate "$dx" "$dir" "v$n" "$only" $args; fi >"$dir/.calibrate.log" 2>&1; then
+      record_failure "element sweep: C15 $name: calibrate failed: $(grep -m3 error "$dir/.calibrate.log" | tr '\n' ' ')"
+      continue
+    fi
+    line=$(element_c15_line "$dir/lib_v$n.json")
+    [ -n "$base" ] || base=$line
+    rows+="$name,${args:-none},$line,$(element_errors "$base" "$line"),$(element_errors "${ELEMENT_REFERENCE#*,}" "$line")"$'\n'
+  done < <(element_sweep_variants)
+  rm -f "$dir/.calibrate.log"
+  printf 'variant,options,points,A1,A2,B1,B2,revolutions,wall_s,particle_steps,chg_A1_pct,chg_A2_pct,chg_B1_pct,chg_B2_pct,chg_max_pct,err_A1_pct,err_A2_pct,err_B1_pct,err_B2_pct,err_max_pct\n%s' \
+    "$rows" | write_atomic "$csv"
+  {
+    gp_header element_sweeps
+    cat <<GP
+set title "C15 at dx = $dx mm, one setting changed: largest error of A1, A2, B1, B2 against dx = ${ELEMENT_REFERENCE%%,*} mm"
+set xlabel 'wall time of the runs [s] (1 thread)'
+set ylabel 'largest error [%]'
+set logscale x
+set key off
+plot 'element_sweeps.csv' skip 1 using 9:20 with points pt 7 ps 1.5, \\
+     '' skip 1 using 9:20:1 with labels offset 0,1.2 font ',9', \\
+     'element_c15.csv' skip 1 using 8:14 with points pt 6 ps 1.5, \\
+     '' skip 1 using 8:14:(sprintf('dx = %g mm', \$1)) with labels offset 0,-1.2 font ',9'
+GP
+  } | write_atomic "$OUT/element_sweeps.gp"
+  render_png "$OUT" element_sweeps
+  cat <<EOF
+### Element numerics, one setting at a time (DESIGN.md §7 ideas 1-4)
+
+The library's C15 plan at dx = $dx mm (as above) with one setting changed; then \`calibrate --quick\` as it is, and
+the --quick that it replaced (dx 0.3 mm with the element run's own defaults: thesis p_bg, plain continuity; tol 0.1,
+at most 0.5 rev), whose "change" mixes all of that. Options marked "plain:" are the whole set. The runs are cached in
+\`bench/element_runs/nano16/\`${only:+ and refitted here (\`--cached-only\`; \`--full\` runs what is missing)}.
+"Change" is against the library settings at the same spacing (the setting's own effect), "error" against the
+finest spacing above, ${ELEMENT_REFERENCE%%,*} mm; the largest of the four in bold. Plot: \`element_sweeps.png\` (open
+circles: the spacings above).
+
+| variant | options | points | A1 | A2 | B1 | B2 | revolutions | wall time [s] | particle-steps | change A1, A2, B1, B2 [%] | error A1, A2, B1, B2 [%] |
 | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
 EOF
-  awk -F, 'NR > 1 { printf "| %s | %s | %.4g | %.4g | %.4g | %.4g | %.3g | %.0f | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12 }' "$csv"
+  awk -F, 'NR > 1 { printf "| %s | `%s` | %s | %.4g | %.4g | %.4g | %.4g | %.3g | %.0f | %.3g | %s, %s, %s, %s (**%s**) | %s, %s, %s, %s (**%s**) |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14, $15, $16, $17, $18, $19, $20 }' "$csv"
   echo
 }
 
 section_element() {
   element_c15_front
+  element_c15_sweeps
   cat <<'EOF'
-### Not measured in this suite yet
+### Rows of issue #9 and where they stand
 
 | benchmark of issue #9 | measured by | state |
 | --- | --- | --- |
-| Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | `tsesim calibrate --machine nano16 --elements C15` | not measured in this suite yet |
-| Element sweeps of dx, c, time-step factor, cell length, averaging window | `tsesim element` options | dx above (C15); the rest not measured in this suite yet (c and the time-step factor are swept on exact solutions above) |
-| DESIGN.md §7 ideas 1, 2, 4, 5, 7, 8 on and off (periodic cell, c from the pressure scale, steady-state detection with period averaging, warm start, wall terms within the support, tracers) | element runs | not measured in this suite yet |
-| DESIGN.md §7 idea 3 (time step at the stability limit) | exact solutions | time-step factor sweep above; adaptive stepping does not exist yet |
-| DESIGN.md §7 idea 6 (cell lists, sorting, OpenMP, MPI slabs) | `tsesim sph channel_3d_benchmark` | OpenMP and MPI in the throughput table above; no on/off switch for the rest |
-| Defaults of `tsesim calibrate` and `--quick` taken from the element front, and the error each buys | the rows above | not measured in this suite yet |
+| Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | the front above, when the shipped cache holds the 0.15 mm runs | its wall time is the front's 0.15 mm row (the runs' own, threads as they ran: README "Benchmarks") |
+| Element sweeps of dx, c, time-step factor, cell length, averaging window | the two tables above | measured on C15 (dx at the library's settings, the rest at dx = 0.4 mm) |
+| DESIGN.md §7 ideas 1-4 (smallest periodic cell, c, time-step factor, steady-state detection and window) | the sweep table above | on and off, or two settings each, on C15; the time step is a fixed factor on the limits, not adaptive |
+| DESIGN.md §7 idea 5 (warm start from a converged field) | - | not implemented: every point starts from a packed lattice |
+| DESIGN.md §7 idea 6 (cell lists, sorting, OpenMP, MPI slabs; a skin to rebuild lists rarely) | `tsesim sph channel_3d_benchmark` | OpenMP and MPI in the throughput table above; neighbour lists with a skin not implemented |
+| DESIGN.md §7 ideas 7, 8 (wall terms only within the support; tracers only when asked) | - | always on, no switch to measure them off |
+| Defaults of `tsesim calibrate` and `--quick`, and the error each buys | the sweep table above (`calibrate --quick` row) | README "Benchmarks" |
 | Stability map rows with element geometry (tip and flank clearances / dx) | `tsesim element --dx-mm` | not measured in this suite yet |
 EOF
 }

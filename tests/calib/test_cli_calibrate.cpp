@@ -17,7 +17,7 @@ TEST(CalibCli, AnElementWhoseRunFailsLeavesNoLibraryAndNoCacheEntry) {
   // the guard's 0.1, and the flow speed near the Mach limit 0.5 c. The campaign reports the stop with the element,
   // f_z and the run's own diagnosis, and exits with code 3.
   TempDir tmp;
-  const auto r = run_tsesim("-q -j 1 calibrate --machine nano16 --elements C15 --quick --dx-mm 0.4 "
+  const auto r = run_tsesim("-q -j 1 calibrate --machine nano16 --elements C15 --quick --max-density-deviation 0.1 "
                             "--sound-speed-m-s 0.5 -o " + tmp.path().string());
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("error: C15 f_z = 0 m/s2: "), std::string::npos) << r.output;
