@@ -274,7 +274,9 @@ class CalibrateCommand : public Command {
                    {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
                    {"sound_speed_m_s", sound_speed_}, {"viscosity_Pa_s", viscosity_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"points", points_}, {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
                    {"overshoot", overshoot_}, {"extra_points", extra_points_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_},
-                   {"tracer_start_rev", tracer_start_rev_}, {"box_mm", box_mm_}, {"quick", quick_}},
+                   {"tracer_start_rev", tracer_start_rev_}, {"box_mm", box_mm_}, {"quick", quick_},
+                   {"dt_factor", dt_factor_}, {"cell_length_mm", cell_mm_},
+                   {"min_tau", control_.min_relaxation_times}, {"window_tau", control_.window_relaxation_times}},
                   {{"library_written", write}, {"missing", missing}, {"failures", failures}});
     if (failures.empty() && missing.empty()) return 0;
     const std::string what =

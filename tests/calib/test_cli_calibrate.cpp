@@ -63,6 +63,23 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
   EXPECT_NE(parsed.output.find("\"C99\" is not in the catalog"), std::string::npos) << parsed.output;
 }
 
+TEST(CalibCli, QuickIsTheLibrarysNumericsAtACoarseSpacingAndAGivenOptionWins) {
+  // Nothing is cached under the quick campaign's own folder, so --cached-only fails at the first point; run.json
+  // still records the settings the campaign ran with.
+  TempDir tmp;
+  const auto r = run_tsesim("-q calibrate --machine nano16 --elements C15 --quick --cached-only --pbg-Pa 4000 -o " +
+                            tmp.path().string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  std::ifstream is(tmp.path() / "run.json");
+  const auto in = nlohmann::json::parse(is).at("inputs");
+  EXPECT_EQ(in.at("dx_mm").get<double>(), 0.4);
+  EXPECT_EQ(in.at("pbg_Pa").get<double>(), 4000.0);  // given, so not quick's 5000
+  EXPECT_TRUE(in.at("hold_free_volume").get<bool>());
+  EXPECT_EQ(in.at("density_diffusion_delta").get<double>(), 0.1);
+  EXPECT_EQ(in.at("max_density_deviation").get<double>(), 0.25);
+  EXPECT_EQ(in.at("tol").get<double>(), 0.1);
+}
+
 TEST(CalibCli, LibraryCommandPrintsTheTableAndTheTrendChecks) {
   TempDir tmp;
   const fs::path lib = std::string(TSESIM_SOURCE_DIR) + "/tests/onedmodel/data/test_library.json";
