@@ -178,7 +178,7 @@ section_element() {
 
 | benchmark of issue #9 | measured by | state |
 | --- | --- | --- |
-| Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | the front above, when the shipped cache holds the 0.15 mm runs | its wall time is the front's 0.15 mm row (the runs' own, threads as they ran: README "Benchmarks") |
+| Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | `tsesim calibrate` with the library's settings and `--dx-mm 0.15` on the shipped cache (README "Status") | measured: 134 min of runs on 1-2 threads, aim missed; not yet the front's reference |
 | Element sweeps of dx, c, time-step factor, cell length, averaging window | the two tables above | measured on C15 (dx at the library's settings, the rest at dx = 0.4 mm) |
 | DESIGN.md §7 ideas 1-4 (smallest periodic cell, c, time-step factor, steady-state detection and window) | the sweep table above | on and off, or two settings each, on C15; the time step is a fixed factor on the limits, not adaptive |
 | DESIGN.md §7 idea 5 (warm start from a converged field) | - | not implemented: every point starts from a packed lattice |
