@@ -4,8 +4,9 @@
 # The rows of issue #9 that are not measured yet are listed as such, so that the report says so instead of
 # leaving a gap.
 
-# Spacings of the C15 front, the finest first (it is the reference). 0.25 and 0.4 mm are in the shipped cache.
-element_c15_spacings() { if [ "$MODE" = full ]; then echo "0.25 0.3 0.4"; else echo "0.25 0.4"; fi; }
+# Spacings of the C15 front, the finest first (it is the reference): the thesis' 0.15 mm, whose three points took
+# 134 min on 1-2 threads (README "Status"). 0.15, 0.25 and 0.4 mm are in the shipped cache.
+element_c15_spacings() { if [ "$MODE" = full ]; then echo "0.15 0.25 0.3 0.4"; else echo "0.15 0.25 0.4"; fi; }
 
 # The shipped library's run settings (README "Status"): the C15 plan with three points and no extras, written to
 # DIR/lib_NAME.json; further arguments change one setting (the sweeps).
@@ -60,11 +61,11 @@ element_c15_front() {
     gp_header element_c15
     cat <<'GP'
 set title 'C15 characteristic: largest error of A1, A2, B1, B2 against the finest spacing'
-set xlabel 'wall time of the runs [s] (1 thread)'
+set xlabel 'particle-steps of the runs'
 set ylabel 'largest error [%]'
 set logscale x
-plot 'element_c15.csv' skip 1 using 8:14 with points pt 7 ps 1.5 notitle, \
-     '' skip 1 using 8:14:(sprintf('dx = %g mm', $1)) with labels offset 0,1.2 notitle
+plot 'element_c15.csv' skip 1 using 9:14 with points pt 7 ps 1.5 notitle, \
+     '' skip 1 using 9:14:(sprintf('dx = %g mm', $1)) with labels offset 0,1.2 notitle
 GP
   } | write_atomic "$OUT/element_c15.gp"
   render_png "$OUT" element_c15
@@ -77,8 +78,9 @@ GP
 
 \`tsesim calibrate --machine nano16 --elements C15 --points 3 --extra-points 0 --dx-mm DX\` with the shipped
 library's settings (\`--pbg-Pa 5000 --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25\`) on a
-copy of the shipped run cache${only:+ with \`--cached-only\`}: $how (1 thread). A plan starts from every cached run
-of its spacing, so a spacing may fit more than three points. Errors are against the finest spacing,
+copy of the shipped run cache${only:+ with \`--cached-only\`}: $how (1 thread, the 0.15 mm runs 1-2 threads; the
+particle-steps do not depend on either, and the plots use them). A plan starts from every cached run of its
+spacing, so a spacing may fit more than three points. Errors are against the finest spacing,
 $(element_c15_spacings | cut -d' ' -f1) mm. Plot: \`element_c15.png\`.
 
 | dx [mm] | points | A1 | A2 | B1 | B2 | revolutions | wall time [s] | particle-steps | A1 err [%] | A2 err [%] | B1 err [%] | B2 err [%] |
@@ -141,14 +143,14 @@ element_c15_sweeps() {
     gp_header element_sweeps
     cat <<GP
 set title "C15 at dx = $dx mm, one setting changed: largest error of A1, A2, B1, B2 against dx = ${ELEMENT_REFERENCE%%,*} mm"
-set xlabel 'wall time of the runs [s] (1 thread)'
+set xlabel 'particle-steps of the runs'
 set ylabel 'largest error [%]'
 set logscale x
 set key off
-plot 'element_sweeps.csv' skip 1 using 9:20 with points pt 7 ps 1.5, \\
-     '' skip 1 using 9:20:1 with labels offset 0,1.2 font ',9', \\
-     'element_c15.csv' skip 1 using 8:14 with points pt 6 ps 1.5, \\
-     '' skip 1 using 8:14:(sprintf('dx = %g mm', \$1)) with labels offset 0,-1.2 font ',9'
+plot 'element_sweeps.csv' skip 1 using 10:20 with points pt 7 ps 1.5, \\
+     '' skip 1 using 10:20:1 with labels offset 0,1.2 font ',9', \\
+     'element_c15.csv' skip 1 using 9:14 with points pt 6 ps 1.5, \\
+     '' skip 1 using 9:14:(sprintf('dx = %g mm', \$1)) with labels offset 0,-1.2 font ',9'
 GP
   } | write_atomic "$OUT/element_sweeps.gp"
   render_png "$OUT" element_sweeps
@@ -178,7 +180,7 @@ section_element() {
 
 | benchmark of issue #9 | measured by | state |
 | --- | --- | --- |
-| Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | `tsesim calibrate` with the library's settings and `--dx-mm 0.15` on the shipped cache (README "Status") | measured: 134 min of runs on 1-2 threads, aim missed; not yet the front's reference |
+| Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | `tsesim calibrate` with the library's settings and `--dx-mm 0.15` on the shipped cache (README "Status") | measured: 134 min of runs on 1-2 threads, aim missed; the front's reference |
 | Element sweeps of dx, c, time-step factor, cell length, averaging window | the two tables above | measured on C15 (dx at the library's settings, the rest at dx = 0.4 mm) |
 | DESIGN.md §7 ideas 1-4 (smallest periodic cell, c, time-step factor, steady-state detection and window) | the sweep table above | on and off, or two settings each, on C15; the time step is a fixed factor on the limits, not adaptive |
 | DESIGN.md §7 idea 5 (warm start from a converged field) | - | not implemented: every point starts from a packed lattice |
