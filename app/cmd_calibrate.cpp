@@ -301,8 +301,8 @@ class CalibrateCommand : public Command {
   }
 
   // --quick is the cheapest point of the C15 front of `bench/run_benchmarks --only element` that every NANO16
-  // element has run with: the library's numerics at dx = 0.4 mm (12.7 % from dx = 0.25 mm at 1.2e8 particle-steps,
-  // where dx = 0.3 mm with the thesis' p_bg and plain continuity was 22.6 % at 4.8e8), loose and short.
+  // element has run with: the library's numerics at dx = 0.4 mm (22 % from the thesis' dx = 0.15 mm at 1.35e8
+  // particle-steps, where dx = 0.3 mm with the thesis' p_bg and plain continuity was 34 % at 4.8e8), loose and short.
   void apply_quick() {
     if (!quick_) return;
     const auto unset = [this](const char* name) { return sub_->get_option(name)->count() == 0; };

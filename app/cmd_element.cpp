@@ -208,10 +208,8 @@ class ElementCommand : public Command {
                                        0.5 * scene.cell_length, scene.dx, scene.cell_length);
     folder.write_json("summary.json", summary);
     folder.finish(inputs, summary);
-    if (is_output_rank() && (r.v.average.periods == 0 || r.p.average.periods == 0))
-      spdlog::warn("{}: no whole averaging period ({:.3g} rev) after the start-up in {:.3g} rev: V* and P* have no value "
-                   "(null in summary.json); give the run more revolutions (--max-rev)",
-                   id, r.clock.window * o_.speed_rps, r.revolutions);
+    if (is_output_rank() && summary.contains("warnings"))
+      for (const auto& w : summary["warnings"]) spdlog::warn("{}: {}", id, w.get<std::string>());
     if (is_output_rank())
       fmt::print("{}  f_z = {:g} m/s2: V* = {:.5f} ± {:.5f}, dp* = {:.4g}, P* = {:.4g} ± {:.3g}  ({}, {:.2f} rev, {:.0f} s)\n",
                  id, o_.fz, summary["V_star"].get<double>(), r.v.average.stderr_mean, r.dp_star,

@@ -58,3 +58,11 @@ json_set() { "$BENCH_BIN/bench_json" set "$@"; }
 json_csv() { json_get "$@" | paste -sd, -; }
 # Floating-point arithmetic: calc EXPR prints the awk expression's value with 10 significant digits.
 calc() { awk "BEGIN { printf \"%.10g\", $1 }"; }
+
+# Every combination of five space-separated lists, one per line, the last list varying fastest (a map's plan).
+combinations5() {
+  local a b c d e
+  for a in $1; do for b in $2; do for c in $3; do for d in $4; do for e in $5; do
+    echo "$a $b $c $d $e"
+  done; done; done; done; done
+}

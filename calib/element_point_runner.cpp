@@ -57,6 +57,8 @@ nlohmann::json ElementPointRunner::run(std::size_t task, double fz, bool mixing)
   try {
     const auto r = sph::run_element(sim, p.scene, e.geometry, p.options, p.control, {}, ck);
     auto summary = sph::element_run_summary(e.element, p.scene, sim, p.options, p.control, r);
+    if (summary.contains("warnings"))
+      for (const auto& w : summary["warnings"]) spdlog::warn("{} f_z = {:g}: {}", e.element, fz, w.get<std::string>());
     forget();
     return summary;
   } catch (...) {

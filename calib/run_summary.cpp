@@ -3,6 +3,10 @@
 #include <cmath>
 #include <memory>
 
+#include <fmt/format.h>
+
+#include "sph/scene/element_report.hpp"
+
 namespace tsesim::calib {
 namespace {
 
@@ -34,6 +38,15 @@ RunPoint read_run_point(const config::Node& s) {
     if (v.is_null() || (v.is_number() && !std::isfinite(v.get<double>())))
       s.fail(key, "no value: the run averaged no whole period after its start-up; give it more revolutions "
                   "(--max-rev)");
+  }
+  // A run whose relaxed guard let it past weak compressibility measured a compressible flow, not the element's.
+  if (s.has("max_density_deviation")) {
+    const double d = s.number("max_density_deviation", config::Range::non_negative());
+    if (d > sph::kWeakCompressibilityLimit)
+      s.fail("max_density_deviation",
+             fmt::format("{:.3g} is past the {:g} of weak compressibility: the run measured a compressible flow; "
+                         "raise the speed of sound (--sound-speed-m-s)",
+                         d, sph::kWeakCompressibilityLimit));
   }
   p.v_star = s.number("V_star");
   p.v_star_stderr = error_or_unknown(s, "V_star_stderr");

@@ -187,6 +187,6 @@ section_element() {
 | DESIGN.md §7 idea 6 (cell lists, sorting, OpenMP, MPI slabs; a skin to rebuild lists rarely) | `tsesim sph channel_3d_benchmark` | OpenMP and MPI in the throughput table above; neighbour lists with a skin not implemented |
 | DESIGN.md §7 ideas 7, 8 (wall terms only within the support; tracers only when asked) | - | always on, no switch to measure them off |
 | Defaults of `tsesim calibrate` and `--quick`, and the error each buys | the sweep table above (`calibrate --quick` row) | README "Benchmarks" |
-| Stability map rows with element geometry (tip and flank clearances / dx) | `tsesim element --dx-mm` | not measured in this suite yet |
+| Stability map rows with element geometry (tip clearance / dx) | section element_stability (`bench/sections/element_stability.sh`) | measured on C15 at two spacings (clearance 0.24 and 0.39 dx), c, p_bg, f_z past back-flow and time-step factor |
 EOF
 }

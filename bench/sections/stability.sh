@@ -25,10 +25,7 @@ stability_axes() {
   fi
 }
 stability_plan() {
-  local g c p k d
-  for g in $GAPS; do for c in $SPEEDS; do for p in $PRESSURES; do for k in $FORCES; do for d in $FACTORS; do
-    echo "$g $c $p $k $d"
-  done; done; done; done; done
+  combinations5 "$GAPS" "$SPEEDS" "$PRESSURES" "$FORCES" "$FACTORS"
   # Edges that the input check must refuse: a step beyond the limits, a gap narrower than one lattice row.
   echo "8 1 0 3 1.5"
   echo "0.5 1 0 3 1"
@@ -95,12 +92,12 @@ stability_cell() {
   echo "$g,$c,$p,$k,$d,$class,$rc,$wall,$steps,$vz,$exact,$err,$dev,$diag"
 }
 
-# Guard diagnoses by kind, from the start of their text.
+# Guard diagnoses by kind, from the start of their text (CSV column COL, default 14; the class is column 6).
 stability_guard_kind() {
-  awk -F, '$6 == "guard" { k = $14; sub(/ .*/, "", k)
-             if ($14 ~ /^density/) k = "density limit"; else if ($14 ~ /^speed/) k = "Mach limit";
-             else if ($14 ~ /^non-finite/) k = "non-finite state"; else if ($14 ~ /inside the solid/) k = "particle in a wall";
-             else if ($14 ~ /^kinetic/) k = "kinetic-energy growth"; n[k]++ }
+  awk -F, -v c="${2:-14}" '$6 == "guard" { t = $c; k = t; sub(/ .*/, "", k)
+             if (t ~ /^density/) k = "density limit"; else if (t ~ /^speed/) k = "Mach limit";
+             else if (t ~ /^non-finite/) k = "non-finite state"; else if (t ~ /inside the solid/) k = "particle in a wall";
+             else if (t ~ /^kinetic/) k = "kinetic-energy growth"; n[k]++ }
            END { for (k in n) printf "%s: %d; ", k, n[k] }' "$1" | sed 's/; $//'
 }
 

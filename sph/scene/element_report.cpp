@@ -1,5 +1,7 @@
 #include "sph/scene/element_report.hpp"
 
+#include <fmt/format.h>
+
 #include "sph/diagnostics/summary.hpp"
 #include "sph/solver/kernel.hpp"
 
@@ -60,6 +62,22 @@ nlohmann::json element_run_inputs(const std::string& element, const ElementScene
   return inputs;
 }
 
+std::vector<std::string> element_run_warnings(const ElementRunResult& r, double speed_rps, double background_pressure) {
+  std::vector<std::string> w;
+  if (r.v.average.periods == 0 || r.p.average.periods == 0)
+    w.push_back(fmt::format("no whole averaging period ({:.3g} rev) after the start-up in {:.3g} rev: V* and P* have "
+                            "no value (null in summary.json); give the run more revolutions (--max-rev)",
+                            r.clock.window * speed_rps, r.revolutions));
+  if (r.max_density_deviation > kWeakCompressibilityLimit)
+    w.push_back(fmt::format("max |rho/rho0 - 1| = {:.3g} after the start-up, past the {:g} of weak compressibility: V* "
+                            "and P* are those of a compressible flow; raise the speed of sound (--sound-speed-m-s)",
+                            r.max_density_deviation, kWeakCompressibilityLimit));
+  if (background_pressure <= 0.0)
+    w.push_back("no background pressure: wherever rho < rho0 the pressure is negative and SPH's tensile instability "
+                "clumps the particles; V* and P* depend on c and lie well below those of a run with p_bg (--pbg-Pa)");
+  return w;
+}
+
 nlohmann::json element_run_summary(const std::string& element, const ElementScene& scene, const Simulation& sim,
                                    const ElementRunOptions& o, const ElementRunControl& c, const ElementRunResult& r) {
   nlohmann::json summary = diag::element_summary(r.v, r.dp_star, r.p);
@@ -96,6 +114,8 @@ nlohmann::json element_run_summary(const std::string& element, const ElementScen
                               {"S_series", r.mixing.S[k]}};
     summary["mixing"] = mix;
   }
+  if (const auto w = element_run_warnings(r, o.speed_rps, scene.setup.fluid.background_pressure); !w.empty())
+    summary["warnings"] = w;
   return summary;
 }
 

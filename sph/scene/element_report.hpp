@@ -4,6 +4,7 @@
 // is its own) and its summary (issue 5's `summary.json`). `tsesim element`
 // and `tsesim calibrate` write the same documents.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +15,18 @@ namespace tsesim::sph {
 nlohmann::json element_run_inputs(const std::string& element, const ElementScene& scene, const ElementRunOptions& o,
                                   const ElementRunControl& c);
 
+// Above this max |ρ/ρ0 − 1| after the start-up a weakly compressible run has left its premise (Δρ/ρ ~ Ma² is
+// meant to stay near 1 %): the default guard stops there, and the shipped libraries' runs peak at 4.6 %. A run
+// whose guard was relaxed past it finishes, with a warning.
+inline constexpr double kWeakCompressibilityLimit = 0.1;
+
+// What a finished run's numbers should not be taken for without a second look, one sentence each: no whole
+// averaging period (V* and P* have no value), a density deviation past kWeakCompressibilityLimit, no background
+// pressure (the element stability map, bench/sections/element_stability.sh: with p_bg = 0 on C15 V* and P* move by
+// 10 % with c alone, and lie 22-44 % below those of 1400-5000 Pa).
+std::vector<std::string> element_run_warnings(const ElementRunResult& r, double speed_rps, double background_pressure);
+
+// With element_run_warnings as `warnings` when there are any.
 nlohmann::json element_run_summary(const std::string& element, const ElementScene& scene, const Simulation& sim,
                                    const ElementRunOptions& o, const ElementRunControl& c, const ElementRunResult& r);
 

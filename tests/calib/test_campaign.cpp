@@ -2,6 +2,7 @@
 
 #include <barrier>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <set>
@@ -177,22 +178,38 @@ TEST(CalibCampaign, AnUnstableRunStopsItsElementOnly) {
   EXPECT_EQ(out[1].points.size(), 4u);
 }
 
-TEST(CalibCampaign, ARunWithNoAveragedValueFailsItsElementAndIsNotCached) {
-  // What a run too short for one whole period after its start-up reports: V* and P* NaN (diag::PeriodAverage).
+// A campaign of C15 whose runs report `change` applied to the oracle's summary: its one result, and the files it
+// left in the cache.
+std::pair<ElementCampaign, std::size_t> campaign_with_runs_changed(const std::function<void(nlohmann::json&)>& change) {
   TempDir tmp;
   OracleRunner r{{c15()}};
   PointRunner p = r.runner();
   const auto run = p.run;
   p.run = [&](std::size_t t, double fz, bool m) {
     auto s = run(t, fz, m);
-    s["V_star"] = std::numeric_limits<double>::quiet_NaN();
+    change(s);
     return s;
   };
   const auto out = run_campaign(tasks_of(r.oracles), {}, RunCache(tmp.path()), p, {});
-  EXPECT_FALSE(out[0].ok());
-  EXPECT_NE(out[0].message.find("/V_star: no value: the run averaged no whole period"), std::string::npos)
-      << out[0].message;
-  EXPECT_EQ(files_in(tmp.path()), 0u);
+  return {out.at(0), files_in(tmp.path())};
+}
+
+TEST(CalibCampaign, ARunWithNoAveragedValueFailsItsElementAndIsNotCached) {
+  // What a run too short for one whole period after its start-up reports: V* and P* NaN (diag::PeriodAverage).
+  const auto [e, files] =
+      campaign_with_runs_changed([](nlohmann::json& s) { s["V_star"] = std::numeric_limits<double>::quiet_NaN(); });
+  EXPECT_FALSE(e.ok());
+  EXPECT_NE(e.message.find("/V_star: no value: the run averaged no whole period"), std::string::npos) << e.message;
+  EXPECT_EQ(files, 0u);
+}
+
+TEST(CalibCampaign, ARunPastWeakCompressibilityFailsItsElementAndIsNotCached) {
+  // What a run with --max-density-deviation relaxed past sph::kWeakCompressibilityLimit may report.
+  const auto [e, files] = campaign_with_runs_changed([](nlohmann::json& s) { s["max_density_deviation"] = 0.15; });
+  EXPECT_FALSE(e.ok());
+  EXPECT_NE(e.message.find("/max_density_deviation: 0.15 is past the 0.1 of weak compressibility"), std::string::npos)
+      << e.message;
+  EXPECT_EQ(files, 0u);
 }
 
 TEST(CalibCampaign, ACorruptCacheEntryIsRejectedNamingTheFile) {

@@ -135,5 +135,23 @@ TEST(ElementRun, HoldingTheFreeVolumeGivesTheParticlesItsMassAndKeepsIt) {
   EXPECT_THROW(make_element_scene(g, o), InputError);
 }
 
+TEST(ElementRun, AFinishedRunWarnsWithoutAnAveragedValuePastWeakCompressibilityAndWithoutBackgroundPressure) {
+  ElementRunResult r;
+  r.v.average.periods = r.p.average.periods = 5;
+  r.max_density_deviation = kWeakCompressibilityLimit;  // at the limit: still weakly compressible
+  EXPECT_TRUE(element_run_warnings(r, 2.5, 1400.0).empty());
+  const auto no_pbg = element_run_warnings(r, 2.5, 0.0);
+  ASSERT_EQ(no_pbg.size(), 1u);
+  EXPECT_NE(no_pbg[0].find("no background pressure"), std::string::npos) << no_pbg[0];
+  r.p.average.periods = 0;
+  r.max_density_deviation = 0.15;
+  const auto w = element_run_warnings(r, 2.5, 1400.0);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NE(w[0].find("no whole averaging period"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("--max-rev"), std::string::npos) << w[0];
+  EXPECT_NE(w[1].find("0.15 after the start-up, past the 0.1 of weak compressibility"), std::string::npos) << w[1];
+  EXPECT_NE(w[1].find("--sound-speed-m-s"), std::string::npos) << w[1];
+}
+
 }  // namespace
 }  // namespace tsesim::sph
