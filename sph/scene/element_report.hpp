@@ -23,7 +23,7 @@ inline constexpr double kWeakCompressibilityLimit = 0.1;
 // What a finished run's numbers should not be taken for without a second look, one sentence each: no whole
 // averaging period (V* and P* have no value), a density deviation past kWeakCompressibilityLimit, no background
 // pressure (the element stability map, bench/sections/element_stability.sh: with p_bg = 0 on C15 V* and P* move by
-// 10 % with c alone, and lie 22-44 % below those of 1400-5000 Pa).
+// 10 % with c alone, and lie up to 27 % below those of 1400 Pa and 44 % below 5000 Pa).
 std::vector<std::string> element_run_warnings(const ElementRunResult& r, double speed_rps, double background_pressure);
 
 // With element_run_warnings as `warnings` when there are any.
