@@ -21,7 +21,8 @@ ELEMENT_STABILITY_BACKFLOW_FZ=1000  # from here on V* < 0
 ELEMENT_STABILITY_TOLERANCE=0.10
 ELEMENT_STABILITY_REFERENCE="20 0.5"  # c_m_s dt_factor
 
-# The map's axes; each line of the plan is one cell: dx_mm c_m_s p_bg_Pa fz_m_s2 dt_factor.
+# The map's axes; each line of the plan is one cell: dx_mm c_m_s p_bg_Pa fz_m_s2 dt_factor. Quick: 54 cells, about
+# 15 min on one idle thread (the 0.4 mm cells are 80 % of it); full: 290, some 5 h (96 cells at 0.3 mm).
 element_stability_axes() {
   if [ "$MODE" = full ]; then
     EDX="0.6 0.4 0.3" ESPEEDS="5 10 20" EPRESSURES="0 1400 5000 20000" EFORCES="0 300 1000 3000" EFACTORS="0.5 1"
@@ -29,11 +30,13 @@ element_stability_axes() {
     EDX="0.6 0.4" ESPEEDS="5 20" EPRESSURES="0 1400 5000" EFORCES="0 1000" EFACTORS="0.5 1"
   fi
 }
-# The map, then the p_bg sweep's further cells (the reference's c and time-step factor, f_z = 0).
+# The map, then the p_bg sweep's further cells (the reference's c and time-step factor, f_z = 0), each cell once.
 element_stability_plan() {
-  combinations5 "$EDX" "$ESPEEDS" "$EPRESSURES" "$EFORCES" "$EFACTORS"
-  combinations5 "0.6" "20" "10000 20000 40000" "0" "0.5"
-  combinations5 "0.4" "20" "20000" "0" "0.5"
+  {
+    combinations5 "$EDX" "$ESPEEDS" "$EPRESSURES" "$EFORCES" "$EFACTORS"
+    combinations5 "0.6" "20" "10000 20000 40000" "0" "0.5"
+    combinations5 "0.4" "20" "20000" "0" "0.5"
+  } | awk '!seen[$0]++'
 }
 
 # Options that the input check must refuse, each as one line: a fixed step a hundred times the limit, a spacing
