@@ -172,9 +172,59 @@ EOF
   echo
 }
 
+# DESIGN.md §7 ideas 7 and 8, and the conveying screws' distance table, by the step cost they change: C15 with the
+# library's numerics at dx = 0.4 mm for 0.01 rev (700 steps), one variant changed. Idea 7 (wall terms only within
+# the kernel support, one query per particle and wall) has no off switch: a pair loop that evaluated wall terms
+# beyond the support would add zeros, so what it saves is the exact distance beyond the support, which the
+# distance table also skips. The rate is the run's own particle-steps per second (set-up and packing excluded).
+element_step_cost_variants() {
+  cat <<'EOF'
+library settings|
+exact helical distance at every query (no distance table)|--wall-table 0
+tracers set and sampled (a mixing run of the whole element; idea 8 asked for)|--mixing --tracer-start-rev 0 --mixing-rev 0.01
+EOF
+}
+
+element_step_costs() {
+  local dir="$OUT/element_step_costs" csv="$OUT/element_step_costs.csv" rows="" name args run base="" line
+  mkdir -p "$dir"
+  while IFS='|' read -r name args; do
+    bench_note "element: step cost, $name"
+    run="$dir/run"
+    rm -rf "$run"
+    # shellcheck disable=SC2086 # $args is a list of options
+    if ! "$TSESIM" -q -j1 element nano16/C15 --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25 \
+      --pbg-Pa 5000 --dx-mm 0.4 --max-rev 0.01 --checkpoint-min 0 $args -o "$run" >/dev/null 2>"$run.stderr"; then
+      record_failure "element step cost: $name: $(tail -c 300 "$run.stderr" | tr '\n' ' ')"
+      continue
+    fi
+    line=$(json_csv "$run/summary.json" /particles /steps /particle_steps_per_s /pair_interactions_per_s)
+    [ -n "$base" ] || base=$(echo "$line" | cut -d, -f3)
+    rows+="$name,${args:-none},$line,$(calc "$base / $(echo "$line" | cut -d, -f3)")"$'\n'
+  done < <(element_step_cost_variants)
+  rm -rf "$dir"
+  printf 'variant,options,particles,steps,particle_steps_per_s,pair_interactions_per_s,cost_vs_library\n%s' "$rows" |
+    write_atomic "$csv"
+  cat <<EOF
+### Step cost of DESIGN.md §7 ideas 7 and 8 and of the distance table
+
+C15 with the library's numerics at dx = 0.4 mm, 0.01 rev on one thread, one variant at a time ("cost" is the
+library settings' particle-steps per second over the variant's: > 1 is slower). Idea 7 (wall terms only within the
+kernel support) has no off switch: beyond the support the wall terms are zero, and the exact distance there is
+what the distance table skips. Idea 8: a characteristic run sets no tracers and samples nothing; the mixing row is
+what sampling costs when a run asks for it.
+
+| variant | options | particles | steps | particle-steps/s | pair interactions/s | cost |
+| --- | --- | --- | --- | --- | --- | --- |
+EOF
+  awk -F, 'NR > 1 { printf "| %s | `%s` | %d | %d | %.3g | %.3g | %.2f |\n", $1, $2, $3, $4, $5, $6, $7 }' "$csv"
+  echo
+}
+
 section_element() {
   element_c15_front
   element_c15_sweeps
+  element_step_costs
   cat <<'EOF'
 ### Rows of issue #9 and where they stand
 
@@ -185,7 +235,7 @@ section_element() {
 | DESIGN.md §7 ideas 1-4 (smallest periodic cell, c, time-step factor, steady-state detection and window) | the sweep table above | on and off, or two settings each, on C15; the time step is a fixed factor on the limits, not adaptive |
 | DESIGN.md §7 idea 5 (warm start from a converged field) | - | not implemented: every point starts from a packed lattice |
 | DESIGN.md §7 idea 6 (cell lists, sorting, OpenMP, MPI slabs; a skin to rebuild lists rarely) | `tsesim sph channel_3d_benchmark` | OpenMP and MPI in the throughput table above; neighbour lists with a skin not implemented |
-| DESIGN.md §7 ideas 7, 8 (wall terms only within the support; tracers only when asked) | - | always on, no switch to measure them off |
+| DESIGN.md §7 ideas 7, 8 (wall terms only within the support; tracers only when asked) | the step-cost table above | idea 7 always on (no off switch: beyond the support its terms are zero); the distance table off, and tracers sampled, measured as step cost |
 | Defaults of `tsesim calibrate` and `--quick`, and the error each buys | the sweep table above (`calibrate --quick` row) | README "Benchmarks" |
 | Stability map rows with element geometry (tip clearance / dx) | section element_stability (`bench/sections/element_stability.sh`) | measured on C15 at two spacings (clearance 0.24 and 0.39 dx), c, p_bg, f_z past back-flow and time-step factor |
 EOF
