@@ -22,6 +22,8 @@ class Progress {
   // A run that may stop before `total` once it has converged (an element run's averages): while `done` is short of
   // `earliest`, the line shows the ETA to that point too, since the one to `total` is only the worst case.
   void may_stop_at(double earliest) { earliest_ = earliest; }
+  // The end became known only on the way (a mixing run's, once its tracers are set).
+  void set_total(double total) { total_ = total; }
   // Prints the final line (and a newline on a terminal).
   void finish();
 

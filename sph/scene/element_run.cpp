@@ -135,6 +135,7 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
                                                                           : c.max_revolutions,
                     "rev");
   if (resumed) progress.resumed_at(sim.time() * o.speed_rps);
+  if (run.tracers_set) progress.set_total(run.t_end * o.speed_rps);
   if (!c.mixing) progress.may_stop_at(t_min * o.speed_rps);
   SegregationSampler sampler(scene, g, c);
   r.mixing.rule = sampler.rule();
@@ -230,6 +231,8 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
       r.mixing.tracer_time = t;
       run.next_seg = t;
       run.t_end = t + c.mixing_revolutions * rev_time;
+      // The tracers wait for a steady flow, up to twice tracer_start_revolutions, so the end moves with them.
+      progress.set_total(run.t_end * o.speed_rps);
     }
     if (run.tracers_set && t >= run.next_seg) {
       run.next_seg += seg_dt;

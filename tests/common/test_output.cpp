@@ -39,6 +39,21 @@ TEST(Progress, FormatsDurations) {
   EXPECT_EQ(tsesim::Progress::format_duration(-1), "--:--");
 }
 
+// A mixing run learns its end when the tracers are set; the final line must report against that end.
+TEST(Progress, ATotalSetOnTheWayIsTheOneReported) {
+  testing::internal::CaptureStderr();
+  {
+    tsesim::Progress p("element X", 2.1, "rev");
+    p.set_total(2.3);
+    p.update(2.2);
+    p.finish();
+  }
+  const std::string line = testing::internal::GetCapturedStderr();
+  if (tsesim::Progress::quiet()) GTEST_SKIP() << "progress is quiet in this process";
+  EXPECT_NE(line.find("2.3/2.3 rev"), std::string::npos) << line;
+  EXPECT_EQ(line.find("/2.1"), std::string::npos) << line;
+}
+
 TEST(Progress, TheEtaNamesTheEarliestStopWhileItLiesAhead) {
   // 0.01 rev/s, at 0.02 or 0.06 of a run that may stop at 0.05 and runs at most 2 revolutions.
   using tsesim::Progress;
