@@ -186,7 +186,7 @@ EOF
 }
 
 element_step_costs() {
-  local dir="$OUT/element_step_costs" csv="$OUT/element_step_costs.csv" rows="" name args run base="" line
+  local dir="$OUT/element_step_costs" csv="$OUT/element_step_costs.csv" rows="" name args run base="" line cost
   mkdir -p "$dir"
   while IFS='|' read -r name args; do
     bench_note "element: step cost, $name"
@@ -196,11 +196,14 @@ element_step_costs() {
     if ! "$TSESIM" -q -j1 element nano16/C15 --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25 \
       --pbg-Pa 5000 --dx-mm 0.4 --max-rev 0.01 --checkpoint-min 0 $args -o "$run" >/dev/null 2>"$run.stderr"; then
       record_failure "element step cost: $name: $(tail -c 300 "$run.stderr" | tr '\n' ' ')"
+      [ -n "$base" ] || base=failed  # the library settings' row: without it no cost is against anything
       continue
     fi
     line=$(json_csv "$run/summary.json" /particles /steps /particle_steps_per_s /pair_interactions_per_s)
     [ -n "$base" ] || base=$(echo "$line" | cut -d, -f3)
-    rows+="$name,${args:-none},$line,$(calc "$base / $(echo "$line" | cut -d, -f3)")"$'\n'
+    cost=nan
+    [ "$base" = failed ] || cost=$(calc "$base / $(echo "$line" | cut -d, -f3)")
+    rows+="$name,${args:-none},$line,$cost"$'\n'
   done < <(element_step_cost_variants)
   rm -rf "$dir"
   printf 'variant,options,particles,steps,particle_steps_per_s,pair_interactions_per_s,cost_vs_library\n%s' "$rows" |
