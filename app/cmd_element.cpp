@@ -108,6 +108,9 @@ class ElementCommand : public Command {
     sub.add_option("--wall-table", o_.wall_table_spacing_over_dx,
                    "Spacing of the conveying screws' distance table / dx (0: exact helical distance at every query)")
         ->check(CLI::Range(0.0, 0.5));
+    sub.add_option("--neighbour-skin", o_.neighbour_skin_over_h,
+                   "Skin of the neighbour lists / h (0: rebuilt at every step); changes the speed, not the result")
+        ->check(CLI::Range(0.0, 1.0));
     sub.add_option("--max-density-deviation", o_.max_density_deviation,
                    "Stop the run when max |rho/rho0 - 1| over the particles exceeds this")
         ->check(CLI::Range(0.01, 1.0));

@@ -172,7 +172,8 @@ EOF
   echo
 }
 
-# DESIGN.md §7 ideas 7 and 8, and the conveying screws' distance table, by the step cost they change: C15 with the
+# DESIGN.md §7 ideas 6 (the skin of the neighbour lists), 7 and 8, and the conveying screws' distance table, by the
+# step cost they change: C15 with the
 # library's numerics at dx = 0.4 mm for 0.01 rev (700 steps), one variant changed. Idea 7 (wall terms only within
 # the kernel support, one query per particle and wall) has no off switch: a pair loop that evaluated wall terms
 # beyond the support would add zeros, so what it saves is the exact distance beyond the support, which the
@@ -182,6 +183,8 @@ element_step_cost_variants() {
 library settings|
 exact helical distance at every query (no distance table)|--wall-table 0
 tracers set and sampled (a mixing run of the whole element; idea 8 asked for)|--mixing --tracer-start-rev 0 --mixing-rev 0.01
+neighbour lists rebuilt at every step (no skin; idea 6 off)|--neighbour-skin 0
+neighbour lists with twice the default skin (0.3 h)|--neighbour-skin 0.3
 EOF
 }
 
@@ -209,13 +212,15 @@ element_step_costs() {
   printf 'variant,options,particles,steps,particle_steps_per_s,pair_interactions_per_s,cost_vs_library\n%s' "$rows" |
     write_atomic "$csv"
   cat <<EOF
-### Step cost of DESIGN.md §7 ideas 7 and 8 and of the distance table
+### Step cost of DESIGN.md §7 ideas 6 (the skin), 7 and 8 and of the distance table
 
 C15 with the library's numerics at dx = 0.4 mm, 0.01 rev on one thread, one variant at a time ("cost" is the
 library settings' particle-steps per second over the variant's: > 1 is slower). Idea 7 (wall terms only within the
 kernel support) has no off switch: beyond the support the wall terms are zero, and the exact distance there is
 what the distance table skips. Idea 8: a characteristic run sets no tracers and samples nothing; the mixing row is
-what sampling costs when a run asks for it.
+what sampling costs when a run asks for it. Idea 6: the library settings keep each particle's neighbour list (within
+the support plus a skin of 0.15 h) until a particle has moved half the skin; the no-skin row rebuilds it, with the
+cell sort, at every step.
 
 | variant | options | particles | steps | particle-steps/s | pair interactions/s | cost |
 | --- | --- | --- | --- | --- | --- | --- |
@@ -237,7 +242,7 @@ section_element() {
 | Element sweeps of dx, c, time-step factor, cell length, averaging window | the two tables above | measured on C15 (dx at the library's settings, the rest at dx = 0.4 mm) |
 | DESIGN.md §7 ideas 1-4 (smallest periodic cell, c, time-step factor, steady-state detection and window) | the sweep table above | on and off, or two settings each, on C15; the time step is a fixed factor on the limits, not adaptive |
 | DESIGN.md §7 idea 5 (warm start from a converged field) | - | not implemented: every point starts from a packed lattice |
-| DESIGN.md §7 idea 6 (cell lists, sorting, OpenMP, MPI slabs; a skin to rebuild lists rarely) | `tsesim sph channel_3d_benchmark` | OpenMP and MPI in the throughput table above; neighbour lists with a skin not implemented |
+| DESIGN.md §7 idea 6 (cell lists, sorting, OpenMP, MPI slabs; a skin to rebuild lists rarely) | `tsesim sph channel_3d_benchmark`; the step-cost table above | OpenMP and MPI in the throughput table above; the skin on and off in the step-cost table |
 | DESIGN.md §7 ideas 7, 8 (wall terms only within the support; tracers only when asked) | the step-cost table above | idea 7 always on (no off switch: beyond the support its terms are zero); the distance table off, and tracers sampled, measured as step cost |
 | Defaults of `tsesim calibrate` and `--quick`, and the error each buys | the sweep table above (`calibrate --quick` row) | README "Benchmarks" |
 | Stability map rows with element geometry (tip clearance / dx) | section element_stability (`bench/sections/element_stability.sh`) | measured on C15 at two spacings (clearance 0.24 and 0.39 dx), c, p_bg, f_z past back-flow and time-step factor |

@@ -11,7 +11,8 @@ mpirun_2() {
   mpirun -np 2 "${extra[@]}" -x OMP_NUM_THREADS=1 "$@"
 }
 
-# Runs the scene as `label ranks threads` and appends a CSV row from its run.json.
+# Runs the scene as `label ranks threads` and appends a CSV row from its run.json. The run's own log (its warnings
+# too) goes to stdout, which here is the CSV, so it is dropped: run.json keeps the warnings.
 throughput_run() {
   local label=$1 ranks=$2 threads=$3 scene=$4 dir="$OUT/throughput/$1" load
   rm -rf "$dir"
@@ -19,9 +20,9 @@ throughput_run() {
   bench_note "throughput: $label ($ranks rank(s) x $threads thread(s))"
   local cmd=("$TSESIM" -q sph "$scene" -o "$dir")
   if [ "$ranks" = 1 ]; then
-    OMP_NUM_THREADS=$threads "${cmd[@]}" 2>"$dir.err" || { record_failure "throughput $label: tsesim sph failed: $(tr '\n' ' ' <"$dir.err")"; return; }
+    OMP_NUM_THREADS=$threads "${cmd[@]}" >/dev/null 2>"$dir.err" || { record_failure "throughput $label: tsesim sph failed: $(tr '\n' ' ' <"$dir.err")"; return; }
   else
-    mpirun_2 "${cmd[@]}" 2>"$dir.err" || { record_failure "throughput $label: mpirun tsesim sph failed: $(tr '\n' ' ' <"$dir.err")"; return; }
+    mpirun_2 "${cmd[@]}" >/dev/null 2>"$dir.err" || { record_failure "throughput $label: mpirun tsesim sph failed: $(tr '\n' ' ' <"$dir.err")"; return; }
   fi
   rm -f "$dir.err"
   echo "$label,$((ranks * threads)),$(json_csv "$dir/run.json" /mpi_ranks /threads /results/particles /results/steps \

@@ -101,6 +101,7 @@ nlohmann::json element_run_summary(const std::string& element, const ElementScen
   summary["A_free_mm2"] = scene.free_area * 1e6;
   summary["particle_steps_per_s"] = r.particle_steps_per_s;
   summary["pair_interactions_per_s"] = r.pairs_per_s;
+  summary["neighbour_list_builds"] = sim.neighbour_list_builds();  // of this process: a resumed run counts anew
   summary["P_star_viscous"] = r.p_viscous_mean;
   summary["P_star_background_quadrature"] = r.p_background_mean;
   if (c.mixing) {

@@ -34,6 +34,8 @@ struct ElementRunOptions {
   // Conveying screws read their distances from a table of this spacing / dx (geometry/helical_table.hpp);
   // 0: the exact helical minimisation at every query.
   double wall_table_spacing_over_dx = 0.05;
+  // Numerics::neighbour_skin_over_h: how often the neighbour lists are rebuilt, not what they hold, so not a run input.
+  double neighbour_skin_over_h = Numerics{}.neighbour_skin_over_h;
   // Range of the wall repulsion / dx (Numerics::repulsion_r0_over_dx). Half the solver's default: at 0.25, C10 at
   // Δx = 0.25 mm beyond back-flow was stopped by the guard in the tip gap (0.6 Δx wide) after 7,730 steps; at 0.125
   // it runs. The near-wall failure is delayed, not gone: C20's back-flow point at 0.125 stopped after 14,290 steps

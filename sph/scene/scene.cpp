@@ -76,6 +76,7 @@ Scene load_scene(const std::filesystem::path& path) {
   s.numerics.wall_beta_max = nm.number_or("wall_beta_max", 5.0, Range::closed(1.0, 20.0));
   s.numerics.repulsion_r0_over_dx = nm.number_or("repulsion_r0_over_dx", 0.25, Range::closed(0.0, 1.0));
   s.numerics.density_diffusion_delta = nm.number_or("density_diffusion_delta", 0.0, Range::closed(0.0, 1.0));
+  s.numerics.neighbour_skin_over_h = nm.number_or("neighbour_skin_over_h", Numerics{}.neighbour_skin_over_h, Range::closed(0.0, 1.0));
   s.numerics.ap_eps_negative = nm.number_or("artificial_pressure_eps_negative", 0.2, Range::closed(0.0, 1.0));
   s.numerics.ap_eps_positive = nm.number_or("artificial_pressure_eps_positive", 0.01, Range::closed(0.0, 1.0));
   s.numerics.ap_exponent = static_cast<int>(nm.integer_or("artificial_pressure_exponent", 4, 1, 8));

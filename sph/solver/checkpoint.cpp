@@ -14,7 +14,8 @@
 namespace tsesim::sph {
 
 namespace {
-constexpr char kMagic[8] = {'T', 'S', 'E', 'S', 'P', 'H', 'C', '1'};
+// Format 2 added the neighbour list's build positions; format 1 is still read (the runs of earlier versions resume).
+constexpr char kMagic[8] = {'T', 'S', 'E', 'S', 'P', 'H', 'C', '2'};
 
 template <class T>
 void put(std::string& out, const T& v) {
@@ -73,6 +74,7 @@ void Simulation::save_checkpoint(const std::filesystem::path& path) const {
                         &p_.p})
     put_array(out, *a);
   put_array(out, p_.label);
+  for (const auto* a : {&list_.built_x(), &list_.built_y(), &list_.built_z()}) put_array(out, *a);
   for (std::size_t w = 0; w < wall_force_.size(); ++w) {
     put(out, wall_force_[w].x());
     put(out, wall_force_[w].y());
@@ -90,8 +92,10 @@ void Simulation::load_checkpoint(const std::filesystem::path& path) {
   Reader r(ss.str(), path.string());
   char magic[sizeof kMagic];
   for (char& ch : magic) ch = r.get<char>();
-  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-    throw InputError(fmt::format("checkpoint {}: not a tsesim SPH checkpoint", path.string()));
+  if (std::memcmp(magic, kMagic, sizeof kMagic - 1) != 0 || (magic[7] != '1' && magic[7] != kMagic[7]))
+    throw InputError(fmt::format("checkpoint {}: not a tsesim SPH checkpoint of format 1 or {}", path.string(),
+                                 kMagic[7]));
+  const bool keeps_list = magic[7] == kMagic[7];
   const auto n = r.get<std::uint64_t>();
   bool same = true;
   for (double v : fingerprint()) same = r.get<double>() == v && same;
@@ -107,6 +111,15 @@ void Simulation::load_checkpoint(const std::filesystem::path& path) {
   for (auto* a : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.rho, &p_.ax, &p_.ay, &p_.az, &p_.drho, &p_.p})
     r.get_array(*a);
   r.get_array(p_.label);
+  if (keeps_list) {
+    std::vector<double> x0(n), y0(n), z0(n);
+    for (auto* a : {&x0, &y0, &z0}) r.get_array(*a);
+    list_.restore(p_, std::move(x0), std::move(y0), std::move(z0), ranks_, threads_);
+  } else {
+    // Sorting now would part the particles from the rates they were saved with; the next step sorts after its kick.
+    // The run goes on exactly, only not bit for bit as the uninterrupted one (sums in another order).
+    list_.invalidate();
+  }
   for (std::size_t w = 0; w < wall_force_.size(); ++w) {
     const double fx = r.get<double>(), fy = r.get<double>(), fz = r.get<double>();
     wall_force_[w] = Vec3(fx, fy, fz);

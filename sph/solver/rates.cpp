@@ -13,7 +13,6 @@
 
 namespace tsesim::sph {
 
-
 void Simulation::evaluate_rates() {
   const bool diffuse = s_.numerics.density_diffusion_delta > 0.0;
   with_kernel(s_.numerics.kernel, [this, diffuse](auto k) {
@@ -60,7 +59,7 @@ void Simulation::evaluate_rates_with() {
   const double p_bg = fl.background_pressure;
   const double rep_scale = fl.sound_speed * fl.sound_speed / h;
   const double t = t_;
-  const int cell_first = ranks_.own_cells(grid_).first, cell_last = ranks_.own_cells(grid_).second;
+  const NearestImage image = list_.image();
   std::fill(wall_scratch_.begin(), wall_scratch_.end(), 0.0);
   std::array<Vec3, kMaxWalls> spin, axis_point, axis_dir;
   for (std::size_t w = 0; w < nwall; ++w) {
@@ -74,133 +73,126 @@ void Simulation::evaluate_rates_with() {
 #pragma omp parallel reduction(+ : pairs, inside) num_threads(threads_)
   {
     double* wacc = wall_scratch_.data() + static_cast<std::size_t>(omp_get_thread_num()) * nwall * kWallSums;
-    NeighbourRange nb[kMaxNeighbourRanges];
 #pragma omp for schedule(static)
-    for (int c = cell_first; c < cell_last; ++c) {
-      if (grid_.begin(c) == grid_.end(c)) continue;
-      const int nn = grid_.neighbours(c, nb);
-      for (int i = grid_.begin(c); i < grid_.end(c); ++i) {
-        const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
-        const double vxi = p.vtx[i], vyi = p.vty[i], vzi = p.vtz[i];
-        const double rhoi = p.rhot[i], pi = p.p[i], inv_rhoi = inv_rho[i];
-        const double pri = pr[i];
-        const double ri = pri < 0.0 ? eps_neg * -pri : 0.0;
-        double drho = 0, diff = 0, ax = 0, ay = 0, az = 0;
-        long count = 0;
-        for (int k = 0; k < nn; ++k) {
-          const double ox = xi - nb[k].sx, oy = yi - nb[k].sy, oz = zi - nb[k].sz;
-          const int jend = nb[k].end;
-          for (int j = nb[k].begin; j < jend; ++j) {
-            const double dx = ox - p.x[j], dy = oy - p.y[j], dz = oz - p.z[j];
-            const double r2 = dx * dx + dy * dy + dz * dz;
-            if (r2 >= support2 || j == i) continue;
-            ++count;
-            const double q = std::sqrt(r2) * inv_h;
-            double wq, fq;
-            K::wf(q, wq, fq);
-            const double F = fscale * fq;
-            const double dvx = vxi - p.vtx[j], dvy = vyi - p.vty[j], dvz = vzi - p.vtz[j];
-            drho += m * (dvx * dx + dvy * dy + dvz * dz) * F;
-            if constexpr (Diffuse) diff += (rhoi - p.rhot[j]) * inv_rho[j] * F;
-            const double prj = pr[j];
-            // Artificial pressure (Monaghan 2000): R (W(r)/W(dx))^n against particle clumping.
-            double R;
-            if (pri >= 0.0 && prj >= 0.0) {
-              R = eps_pos * (pri + prj);
-            } else {
-              R = ri + (prj < 0.0 ? eps_neg * -prj : 0.0);
-            }
-            const double fab = wq * inv_w_dx;
-            double fn = fab;
-            for (int e = 1; e < ap_n; ++e) fn *= fab;
-            const double cp = -m * (pri + prj + R * fn) * F;
-            const double cv = m_eta2 * inv_rhoi * inv_rho[j] * F;
-            ax += cp * dx + cv * dvx;
-            ay += cp * dy + cv * dvy;
-            az += cp * dz + cv * dvz;
-          }
+    for (int i = list_.first(); i < list_.last(); ++i) {
+      const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
+      const double vxi = p.vtx[i], vyi = p.vty[i], vzi = p.vtz[i];
+      const double rhoi = p.rhot[i], pi = p.p[i], inv_rhoi = inv_rho[i];
+      const double pri = pr[i];
+      const double ri = pri < 0.0 ? eps_neg * -pri : 0.0;
+      double drho = 0, diff = 0, ax = 0, ay = 0, az = 0;
+      long count = 0;
+      for (const int *jp = list_.begin(i), *jend = list_.end(i); jp != jend; ++jp) {
+        const int j = *jp;
+        double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+        image.apply(dx, dy, dz);
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= support2) continue;
+        ++count;
+        const double q = std::sqrt(r2) * inv_h;
+        double wq, fq;
+        K::wf(q, wq, fq);
+        const double F = fscale * fq;
+        const double dvx = vxi - p.vtx[j], dvy = vyi - p.vty[j], dvz = vzi - p.vtz[j];
+        drho += m * (dvx * dx + dvy * dy + dvz * dz) * F;
+        if constexpr (Diffuse) diff += (rhoi - p.rhot[j]) * inv_rho[j] * F;
+        const double prj = pr[j];
+        // Artificial pressure (Monaghan 2000): R (W(r)/W(dx))^n against particle clumping.
+        double R;
+        if (pri >= 0.0 && prj >= 0.0) {
+          R = eps_pos * (pri + prj);
+        } else {
+          R = ri + (prj < 0.0 ? eps_neg * -prj : 0.0);
         }
-        pairs += static_cast<double>(count);
-
-        // Walls: one query per particle per wall, which describes the solid in reach as disjoint pieces
-        // (a plane, or two perpendicular planes next to an edge); a particle near two walls gets both.
-        const Vec3 xv(xi, yi, zi), vi(vxi, vyi, vzi);
-        for (std::size_t w = 0; w < nwall; ++w) {
-          geometry::WallPiece pc[geometry::kMaxWallPieces];
-          const int npc = s_.walls[w]->pieces(xv, t, 2.0 * h, pc);
-          if (npc == 0) continue;
-          // The repulsion and the count of particles inside the solid go by the nearest piece only, so that
-          // a root split into two pieces at a disc joint does not push twice.
-          geometry::WallPiece::Nearest pn[geometry::kMaxWallPieces];
-          int near = 0;
-          pn[0] = pc[0].nearest();
-          for (int k = 1; k < npc; ++k) {
-            pn[k] = pc[k].nearest();
-            if (pn[k].distance < pn[near].distance) near = k;
-          }
-          const double near_d = pn[near].distance;
-          const Vec3 near_n = pn[near].normal;
-          if (near_d < 0.0) ++inside;
-          double* acc = wacc + w * kWallSums;
-          for (int k = 0; k < npc; ++k) {
-            const geometry::WallPiece& q = pc[k];
-            Vec3 G;
-            double gv;
-            if (q.is_plane()) {
-              G = table_.pressure(q.a) * q.normal_a;
-              gv = table_.viscous(q.a);
-            } else {
-              const EdgeTerms e = edge_table_.at(q.a, q.b);
-              G = e.ga * q.normal_a + e.gb * q.normal_b;
-              gv = e.gv;
-            }
-            const Vec3 dv = vi - q.velocity;
-            drho -= rhoi * G.dot(dv);
-            Vec3 push = (2.0 * pi / rhoi) * G;
-            if (k == near && near_d < r0) {
-              // Bounded: a particle already inside the solid gets the full push, not an explosive one, and
-              // the stability guard reports it.
-              const double s = std::min(1.0, (r0 - near_d) / r0);
-              push += rep_scale * s * s * near_n;
-            }
-            const double cvis = eta2 / rhoi * gv;
-            const Vec3 a = push - cvis * dv;
-            ax += a.x();
-            ay += a.y();
-            az += a.z();
-            // The Morris term is the Laplacian form of viscosity: its stress eta grad v moves the fluid right
-            // (the two forms differ by a divergence-free part) but its traction on a turning curved wall is
-            // not the physical one (a Taylor-Couette torque (1 + R1^2/R2^2)/2 of the exact). The wall
-            // therefore takes the traction of the symmetric stress, which is the same sum with the ghost fluid
-            // moving rigidly with the wall (its rotation carried over the distance d). For a fixed or sliding
-            // wall the two are the same and this is Newton's third law.
-            //
-            // The pressure traction is the reaction of the push on the fluid, p_bg included. The quadrature of a
-            // uniform p_bg over the particles next to a turning screw is not zero (its exact value is), but the
-            // fluid feels it: leaving it out of the wall's traction gave a P* that drifted for the whole run as the
-            // layers at the flanks rearranged, while the full traction stayed steady. Its share is reported apart.
-            const auto& nq = pn[k];
-            const Vec3 dv_rigid = dv - nq.distance * spin[w].cross(nq.normal);
-            const Vec3 f_bg = (-2.0 * m * p_bg / rhoi) * G, f_visc = (m * cvis) * dv_rigid;
-            const Vec3 f = -m * push + f_visc;
-            const Vec3 lever = xv - nq.distance * nq.normal - axis_point[w];
-            acc[0] += f.x();
-            acc[1] += f.y();
-            acc[2] += f.z();
-            acc[3] += lever.cross(f).dot(axis_dir[w]);
-            acc[4] += lever.cross(f_visc).dot(axis_dir[w]);
-            acc[5] += lever.cross(f_bg).dot(axis_dir[w]);
-          }
-        }
-        if constexpr (Diffuse) drho += diff_scale * diff;
-        p.drho[i] = drho;
-        p.ax[i] = ax + gx;
-        p.ay[i] = ay + gy;
-        p.az[i] = az + gz;
+        const double fab = wq * inv_w_dx;
+        double fn = fab;
+        for (int e = 1; e < ap_n; ++e) fn *= fab;
+        const double cp = -m * (pri + prj + R * fn) * F;
+        const double cv = m_eta2 * inv_rhoi * inv_rho[j] * F;
+        ax += cp * dx + cv * dvx;
+        ay += cp * dy + cv * dvy;
+        az += cp * dz + cv * dvz;
       }
+      pairs += static_cast<double>(count);
+
+      // Walls: one query per particle per wall, which describes the solid in reach as disjoint pieces
+      // (a plane, or two perpendicular planes next to an edge); a particle near two walls gets both.
+      const Vec3 xv(xi, yi, zi), vi(vxi, vyi, vzi);
+      for (std::size_t w = 0; w < nwall; ++w) {
+        geometry::WallPiece pc[geometry::kMaxWallPieces];
+        const int npc = s_.walls[w]->pieces(xv, t, 2.0 * h, pc);
+        if (npc == 0) continue;
+        // The repulsion and the count of particles inside the solid go by the nearest piece only, so that
+        // a root split into two pieces at a disc joint does not push twice.
+        geometry::WallPiece::Nearest pn[geometry::kMaxWallPieces];
+        int near = 0;
+        pn[0] = pc[0].nearest();
+        for (int k = 1; k < npc; ++k) {
+          pn[k] = pc[k].nearest();
+          if (pn[k].distance < pn[near].distance) near = k;
+        }
+        const double near_d = pn[near].distance;
+        const Vec3 near_n = pn[near].normal;
+        if (near_d < 0.0) ++inside;
+        double* acc = wacc + w * kWallSums;
+        for (int k = 0; k < npc; ++k) {
+          const geometry::WallPiece& q = pc[k];
+          Vec3 G;
+          double gv;
+          if (q.is_plane()) {
+            G = table_.pressure(q.a) * q.normal_a;
+            gv = table_.viscous(q.a);
+          } else {
+            const EdgeTerms e = edge_table_.at(q.a, q.b);
+            G = e.ga * q.normal_a + e.gb * q.normal_b;
+            gv = e.gv;
+          }
+          const Vec3 dv = vi - q.velocity;
+          drho -= rhoi * G.dot(dv);
+          Vec3 push = (2.0 * pi / rhoi) * G;
+          if (k == near && near_d < r0) {
+            // Bounded: a particle already inside the solid gets the full push, not an explosive one, and
+            // the stability guard reports it.
+            const double s = std::min(1.0, (r0 - near_d) / r0);
+            push += rep_scale * s * s * near_n;
+          }
+          const double cvis = eta2 / rhoi * gv;
+          const Vec3 a = push - cvis * dv;
+          ax += a.x();
+          ay += a.y();
+          az += a.z();
+          // The Morris term is the Laplacian form of viscosity: its stress eta grad v moves the fluid right
+          // (the two forms differ by a divergence-free part) but its traction on a turning curved wall is
+          // not the physical one (a Taylor-Couette torque (1 + R1^2/R2^2)/2 of the exact). The wall
+          // therefore takes the traction of the symmetric stress, which is the same sum with the ghost fluid
+          // moving rigidly with the wall (its rotation carried over the distance d). For a fixed or sliding
+          // wall the two are the same and this is Newton's third law.
+          //
+          // The pressure traction is the reaction of the push on the fluid, p_bg included. The quadrature of a
+          // uniform p_bg over the particles next to a turning screw is not zero (its exact value is), but the
+          // fluid feels it: leaving it out of the wall's traction gave a P* that drifted for the whole run as the
+          // layers at the flanks rearranged, while the full traction stayed steady. Its share is reported apart.
+          const auto& nq = pn[k];
+          const Vec3 dv_rigid = dv - nq.distance * spin[w].cross(nq.normal);
+          const Vec3 f_bg = (-2.0 * m * p_bg / rhoi) * G, f_visc = (m * cvis) * dv_rigid;
+          const Vec3 f = -m * push + f_visc;
+          const Vec3 lever = xv - nq.distance * nq.normal - axis_point[w];
+          acc[0] += f.x();
+          acc[1] += f.y();
+          acc[2] += f.z();
+          acc[3] += lever.cross(f).dot(axis_dir[w]);
+          acc[4] += lever.cross(f_visc).dot(axis_dir[w]);
+          acc[5] += lever.cross(f_bg).dot(axis_dir[w]);
+        }
+      }
+      if constexpr (Diffuse) drho += diff_scale * diff;
+      p.drho[i] = drho;
+      p.ax[i] = ax + gx;
+      p.ay[i] = ay + gy;
+      p.az[i] = az + gz;
     }
   }
-  ranks_.gather_rates(grid_, p);
+  ranks_.gather_rates(list_.grid(), p);
   double counters[2] = {pairs, static_cast<double>(inside)};
   ranks_.sum(counters, 2);
   pairs_ += counters[0];

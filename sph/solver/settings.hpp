@@ -32,6 +32,8 @@ struct Numerics {
   // delta h c * Laplacian(rho), which damps the acoustic noise of weak compressibility (a density wave of wave
   // number k decays at delta h c k^2) and leaves a uniform density alone. 0: the thesis' plain continuity (Eq. 3.9).
   double density_diffusion_delta = 0.0;
+  // Skin of the neighbour lists / h (neighbour_list.hpp): a performance setting, the pairs in reach are the same.
+  double neighbour_skin_over_h = 0.15;
 };
 
 struct GuardLimits {

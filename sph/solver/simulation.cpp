@@ -35,6 +35,8 @@ Setup&& validated(Setup&& s) {
   positive(s.numerics.h_over_dx, "h/dx");
   positive(s.numerics.dt_factor, "time step factor");
   positive(s.numerics.wall_beta_max, "wall_beta_max");
+  if (!(s.numerics.neighbour_skin_over_h >= 0.0 && s.numerics.neighbour_skin_over_h <= 1.0))
+    throw InputError(fmt::format("neighbour skin / h: expected 0 to 1, got {}", s.numerics.neighbour_skin_over_h));
   if (s.numerics.dt_factor > 1.0)
     throw InputError(fmt::format("time step factor: expected at most 1 (Eqs. 3.23-3.25 are limits), got {}",
                                  s.numerics.dt_factor));
@@ -54,7 +56,8 @@ Setup&& validated(Setup&& s) {
 Simulation::Simulation(Setup setup)
     : s_(validated(std::move(setup))),
       p_(s_.particles),
-      grid_(s_.box, 2.0 * s_.numerics.h_over_dx * s_.numerics.dx),
+      list_(s_.box, 2.0 * s_.numerics.h_over_dx * s_.numerics.dx,
+            s_.numerics.neighbour_skin_over_h * s_.numerics.h_over_dx * s_.numerics.dx),
       table_(s_.numerics.kernel, s_.numerics.h_over_dx * s_.numerics.dx, s_.numerics.wall_beta_max),
       h_(s_.numerics.h_over_dx * s_.numerics.dx),
       mass_(s_.particle_mass > 0.0 ? s_.particle_mass : s_.fluid.density * std::pow(s_.numerics.dx, 3)) {
@@ -87,7 +90,7 @@ Simulation::Simulation(Setup setup)
   p_.vty = p_.vy;
   p_.vtz = p_.vz;
   p_.rhot = p_.rho;
-  grid_.sort(p_);
+  list_.rebuild(p_, ranks_, threads_);
   evaluate_rates();
   last_kinetic_ = kinetic_energy();
 }
@@ -112,7 +115,7 @@ void Simulation::step() {
     p.z[i] += dt * p.vz[i];
   }
   t_ += dt;
-  grid_.sort(p_);
+  if (list_.wrap_and_check(p_, threads_)) list_.rebuild(p_, ranks_, threads_);
   evaluate_rates();  // Eqs. 3.18-3.20 at t + dt
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (long i = 0; i < n; ++i) {

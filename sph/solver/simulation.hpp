@@ -13,11 +13,11 @@
 
 #include "sph/geometry/wall.hpp"
 #include "sph/solver/box.hpp"
-#include "sph/solver/cell_grid.hpp"
 #include "sph/solver/particles.hpp"
 #include "sph/solver/rank_split.hpp"
 #include "sph/solver/settings.hpp"
 #include "sph/solver/edge_table.hpp"
+#include "sph/solver/neighbour_list.hpp"
 #include "sph/solver/wall_table.hpp"
 
 namespace tsesim::sph {
@@ -95,6 +95,8 @@ class Simulation {
   // Work counters since construction (or since the checkpoint that was resumed).
   double pair_interactions() const { return pairs_; }
   double particle_steps() const { return static_cast<double>(step_) * static_cast<double>(p_.size()); }
+  // Neighbour list builds since construction (one at the start, then one whenever the skin is used up).
+  long neighbour_list_builds() const { return list_.rebuilds(); }
 
   // Binary checkpoint of the complete state; load() requires the same setup (particle count, numerics).
   void save_checkpoint(const std::filesystem::path& path) const;
@@ -110,7 +112,7 @@ class Simulation {
 
   Setup s_;
   Particles& p_;
-  CellGrid grid_;
+  NeighbourList list_;
   WallTable table_;
   EdgeTable edge_table_;  // empty unless a wall has edges
   RankSplit ranks_;
