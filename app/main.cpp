@@ -4,6 +4,7 @@
 #include <exception>
 
 #include <omp.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
@@ -60,6 +61,9 @@ int main(int argc, char** argv) {
     return kExitInputError;
   }
 
+  // The log, warnings included, goes to stderr beside the progress line: stdout carries what a command is asked for
+  // (`--json`, tables, CSV), which a warning would otherwise corrupt for whatever reads it.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("tsesim"));
   spdlog::set_pattern("%^%l%$: %v");
   spdlog::set_level(ctx.quiet ? spdlog::level::warn : verbose ? spdlog::level::debug : spdlog::level::info);
   Progress::set_quiet(ctx.quiet);
