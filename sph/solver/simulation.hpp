@@ -27,9 +27,10 @@ using Vec3 = Eigen::Vector3d;
 // Walls per scene; the per-wall constants of the rate evaluation live on the stack.
 inline constexpr std::size_t kMaxWalls = 16;
 
-// Below this many particles per thread the fork/join of a step costs more than the work it shares
-// (measured: 1,000 particles ran 9x slower on 2 busy cores than on one).
-inline constexpr std::size_t kParticlesPerThread = 4000;
+// Below this many particles per thread the fork/join of a step costs more than the work it shares (measured: 1,000
+// particles ran 9x slower on 2 busy cores than on one). With the neighbour lists, on 2 idle cores, C10 and C15 at
+// dx = 0.4 mm (3,591 and 6,784 particles) ran 1.6 and 1.7 times as fast on 2 threads as on one.
+inline constexpr std::size_t kParticlesPerThread = 1500;
 
 struct Setup {
   Box box;
