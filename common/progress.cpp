@@ -25,9 +25,28 @@ std::string Progress::format_duration(double s) {
   return fmt::format("{}:{:02}", t / 60, t % 60);
 }
 
+double RecentRate::observe(double t_s, double done) {
+  if (t_s - recent_t_ >= window_) {
+    older_t_ = recent_t_;
+    older_done_ = recent_done_;
+    recent_t_ = t_s;
+    recent_done_ = done;
+  }
+  const bool has_older = !std::isnan(older_t_);
+  const double t0 = has_older ? older_t_ : recent_t_, done0 = has_older ? older_done_ : recent_done_;
+  return t_s > t0 ? (done - done0) / (t_s - t0) : 0.0;
+}
+
+namespace {
+// Long enough to average over an element run's uneven steps (samples, checkpoints), short against its hours.
+constexpr double kRateWindowS = 60.0;
+
+Progress::Pace pace_at(double rate, double done, double total) { return {rate, rate > 0 ? (total - done) / rate : NAN}; }
+
+}  // namespace
+
 Progress::Pace Progress::pace(double done_before, double done, double total, double elapsed_s) {
-  const double rate = elapsed_s > 0 ? (done - done_before) / elapsed_s : 0.0;
-  return {rate, rate > 0 ? (total - done) / rate : NAN};
+  return pace_at(elapsed_s > 0 ? (done - done_before) / elapsed_s : 0.0, done, total);
 }
 
 std::string Progress::eta_text(Pace pace, double done, double total, double earliest, const std::string& unit) {
@@ -45,7 +64,13 @@ Progress::Progress(std::string label, double total, std::string unit)
       out_(stderr),
       t0_(std::chrono::steady_clock::now()),
       last_draw_(t0_),
-      interval_s_(tty_ ? 0.2 : 10.0) {}
+      interval_s_(tty_ ? 0.2 : 10.0),
+      recent_(kRateWindowS, 0.0, 0.0) {}
+
+void Progress::resumed_at(double done) {
+  done_before_ = done;
+  recent_ = RecentRate(kRateWindowS, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(), done);
+}
 
 Progress::~Progress() {
   if (!finished_ && tty_ && !g_quiet && is_output_rank()) std::fputc('\n', out_);
@@ -71,7 +96,9 @@ void Progress::finish() {
 void Progress::draw(double done, bool final) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
   const double frac = total_ > 0 ? std::clamp(done / total_, 0.0, 1.0) : 1.0;
-  const Pace p = pace(done_before_, done, total_, elapsed);
+  // The final line's rate is the mean of the whole run; on the way it is the recent one, which the ETA goes by.
+  Pace p = pace(done_before_, done, total_, elapsed);
+  if (!final) p = pace_at(recent_.observe(elapsed, done), done, total_);
   const double rate = p.rate;
   const std::string tail =
       final ? fmt::format("done in {}", format_duration(elapsed)) : eta_text(p, done, total_, earliest_, unit_);

@@ -8,6 +8,18 @@
 
 namespace tsesim {
 
+// The rate over the last one to two windows of time (over all of the run while it is younger), so that an ETA follows
+// a machine that got busier or freer, or a process that was stopped for a while, instead of the mean since the start.
+class RecentRate {
+ public:
+  RecentRate(double window_s, double t_s, double done) : window_(window_s), recent_t_(t_s), recent_done_(done) {}
+  // Units per second up to time t_s [s], with `done` units done by then.
+  double observe(double t_s, double done);
+
+ private:
+  double window_, recent_t_, recent_done_, older_t_ = NAN, older_done_ = NAN;
+};
+
 class Progress {
  public:
   // `total` in `unit`s (steps, revolutions, runs). Set quiet globally with Progress::set_quiet.
@@ -18,7 +30,7 @@ class Progress {
 
   void update(double done);
   // A run resumed at `done`: its rate and ETA count only what is done from here on.
-  void resumed_at(double done) { done_before_ = done; }
+  void resumed_at(double done);
   // A run that may stop before `total` once it has converged (an element run's averages): while `done` is short of
   // `earliest`, the line shows the ETA to that point too, since the one to `total` is only the worst case.
   void may_stop_at(double earliest) { earliest_ = earliest; }
@@ -31,7 +43,7 @@ class Progress {
   static bool quiet();
   // Formats seconds as h:mm:ss or m:ss.
   static std::string format_duration(double seconds);
-  // Units per second done since the start (or the resume at `done_before`), and the seconds left at that rate.
+  // Units per second done since a reference (`done_before` units `elapsed_s` ago), and the seconds left at that rate.
   struct Pace {
     double rate, eta_s;
   };
@@ -49,6 +61,7 @@ class Progress {
   std::FILE* out_;
   std::chrono::steady_clock::time_point t0_, last_draw_;
   double interval_s_;
+  RecentRate recent_;
 };
 
 }  // namespace tsesim

@@ -71,3 +71,21 @@ TEST(Progress, AResumedRunsRateCountsOnlyWhatWasDoneSinceTheResume) {
   EXPECT_NEAR(tsesim::Progress::pace(0.0, 0.5, 2.0, 100.0).eta_s, 300.0, 1e-9);
   EXPECT_TRUE(std::isnan(tsesim::Progress::pace(0.4, 0.4, 2.0, 10.0).eta_s));
 }
+
+TEST(Progress, TheRateIsTheRecentOneSoAPauseOrABusierMachineLeavesTheEta) {
+  // 1 unit/s for 300 s, stopped from 300 to 400 s (no updates while a process is stopped), 1 unit/s again; lines
+  // every 10 s. Within two 60 s windows of the resume the rate is 1 again, where the mean since the start is 0.83.
+  tsesim::RecentRate r(60.0, 0.0, 0.0);
+  double done = 0.0, rate = 0.0;
+  for (double t = 10.0; t <= 300.0; t += 10.0) rate = r.observe(t, done = t);
+  EXPECT_NEAR(rate, 1.0, 1e-12);
+  for (double t = 400.0; t <= 540.0; t += 10.0) rate = r.observe(t, done += 10.0);
+  EXPECT_NEAR(rate, 1.0, 1e-12);
+  EXPECT_NEAR(done / 540.0, 0.833, 1e-3);
+  // Then the machine gets twice as busy: the rate halves within two windows.
+  for (double t = 550.0; t <= 700.0; t += 10.0) rate = r.observe(t, done += 5.0);
+  EXPECT_NEAR(rate, 0.5, 1e-12);
+  // While the run is younger than a window, the rate is the mean since the start.
+  tsesim::RecentRate young(60.0, 0.0, 0.0);
+  EXPECT_NEAR(young.observe(30.0, 3.0), 0.1, 1e-12);
+}
