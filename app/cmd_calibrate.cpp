@@ -98,6 +98,8 @@ class CalibrateCommand : public Command {
                                       "of cached mixing runs are kept");
     sub.add_option("--mixing-rev", mixing_rev_, "Revolutions of a mixing run after its tracers are set")
                           ->check(CLI::PositiveNumber);
+    sub.add_option("--element-mixing-rev", element_mixing_rev_,
+                   "Revolutions of one element's mixing run, ID=R (repeatable), e.g. C15=5");
     sub.add_option("--box-mm", box_mm_, "Edge of a mixing run's cubic segregation sample boxes [mm] (about 3 dx or "
                                          "more, so that a box holds some 27 particles)")
         ->check(CLI::PositiveNumber);
@@ -147,6 +149,7 @@ class CalibrateCommand : public Command {
       if (n != std::floor(n) || n < 2 || n > 20)
         throw InputError(fmt::format("--element-points {}={:g}: expected a whole number of points from 2 to 20", id, n));
     const auto extra_of = per_element(element_extra_points_, "--element-extra-points", "N", true);
+    const auto mixing_rev_of = per_element(element_mixing_rev_, "--element-mixing-rev", "R");
     for (const auto& [id, n] : extra_of)
       if (n != std::floor(n) || n > 10)
         throw InputError(fmt::format("--element-extra-points {}={:g}: expected a whole number from 0 to 10", id, n));
@@ -173,11 +176,12 @@ class CalibrateCommand : public Command {
                        points_of.count(id) ? static_cast<int>(points_of.at(id)) : 0,
                        extra_of.count(id) ? static_cast<int>(extra_of.at(id)) : -1, !cached_only_});
       configs.push_back(read_json(config::resolve(ref, "elements")));
-      setups.push_back({ref, std::move(g), o});
+      setups.push_back({ref, std::move(g), o,
+                        mixing_rev_of.count(id) ? std::optional<double>(mixing_rev_of.at(id)) : std::nullopt});
     }
     for (const auto& [option, of] : {std::pair{"--element-dx-mm", &dx_of}, {"--element-repulsion-r0-over-dx", &r0_of},
                                      {"--element-pbg-Pa", &pbg_of}, {"--element-points", &points_of},
-                                     {"--element-extra-points", &extra_of}})
+                                     {"--element-extra-points", &extra_of}, {"--element-mixing-rev", &mixing_rev_of}})
       for (const auto& [id, unused] : *of)
         if (std::find(sel.simulate.begin(), sel.simulate.end(), id) == sel.simulate.end())
           throw InputError(fmt::format("{} {}: the element is not simulated in this campaign", option, id));
@@ -273,7 +277,7 @@ class CalibrateCommand : public Command {
     folder.finish({{"machine", machine_}, {"elements", sel.library}, {"simulated", sel.simulate},
                    {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
                    {"sound_speed_m_s", sound_speed_}, {"viscosity_Pa_s", viscosity_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"points", points_}, {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
-                   {"overshoot", overshoot_}, {"extra_points", extra_points_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_},
+                   {"overshoot", overshoot_}, {"extra_points", extra_points_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_}, {"element_mixing_rev", element_mixing_rev_},
                    {"tracer_start_rev", tracer_start_rev_}, {"box_mm", box_mm_}, {"quick", quick_},
                    {"dt_factor", dt_factor_}, {"cell_length_mm", cell_mm_},
                    {"min_tau", control_.min_relaxation_times}, {"window_tau", control_.window_relaxation_times}},
@@ -351,7 +355,8 @@ class CalibrateCommand : public Command {
   }
 
   std::string machine_, cache_, output_, plots_;
-  std::vector<std::string> elements_, element_dx_, element_r0_, element_pbg_, element_points_, element_extra_points_;
+  std::vector<std::string> elements_, element_dx_, element_r0_, element_pbg_, element_points_, element_extra_points_,
+      element_mixing_rev_;
   // The defaults are the element run's own (thesis §3.3.3).
   double dx_mm_ = sph::ElementRunOptions{}.dx * 1e3, sound_speed_ = sph::ElementRunOptions{}.sound_speed,
          viscosity_ = sph::ElementRunOptions{}.viscosity;

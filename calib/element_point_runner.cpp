@@ -25,6 +25,7 @@ ElementPointRunner::Point& ElementPointRunner::point(std::size_t task, double fz
   o.cell_length = mixing ? e.geometry.derived().length : e.options.cell_length;
   sph::ElementRunControl c = control_;
   c.mixing = mixing;
+  if (mixing && e.mixing_revolutions) c.mixing_revolutions = *e.mixing_revolutions;
   // A cache lookup needs the scene's spacing, cell and pressures, not its particles packed: it skips the packing,
   // which costs as much as a few hundred steps of the run.
   sph::ElementRunOptions built = o;

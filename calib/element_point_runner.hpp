@@ -18,6 +18,9 @@ struct ElementRunSetup {
   std::string element;  // <machine>/<ID>, what the cache inputs name
   geometry::ElementGeometry geometry;
   sph::ElementRunOptions options;  // fz is set per point, and cell_length for a mixing run (the full element)
+  // The element's own length of its mixing run, where the campaign's control is not it (a conveying element
+  // reaches its long-term rates later than a kneading block).
+  std::optional<double> mixing_revolutions;
 };
 
 // Where a run writes its checkpoints (sph/scene/element_run_checkpoint.hpp): <root>/<its cache file's stem>/, every

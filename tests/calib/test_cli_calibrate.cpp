@@ -41,6 +41,8 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
       {"--elements C15 --element-extra-points C15=1.5", "--element-extra-points C15=1.5: expected a whole number from 0 to 10"},
       {"--elements C15 --extra-points -1", "--extra-points"},
       {"--elements C15 --mixing-rev 0", "--mixing-rev"},
+      {"--elements C15 --element-mixing-rev C15=0", "--element-mixing-rev \"C15=0\": expected ID=R with a positive R"},
+      {"--elements C15 --element-mixing-rev K60=5", "--element-mixing-rev K60: the element is not simulated"},
       {"--elements C15 --tol-abs-vstar -1e-3", "--tol-abs-vstar"},
       {"--elements C15 --tracer-start-rev -1", "--tracer-start-rev"},
       {"--elements C15 --viscosity-Pa-s 0", "--viscosity-Pa-s"},

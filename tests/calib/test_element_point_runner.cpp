@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "calib/element_point_runner.hpp"
@@ -12,10 +13,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-ElementPointRunner wide_c15_runner(PointCheckpoints checkpoints, double cell_length = 0.0) {
+ElementPointRunner wide_c15_runner(PointCheckpoints checkpoints, double cell_length = 0.0,
+                                   std::optional<double> mixing_revolutions = std::nullopt) {
   ElementRunSetup e{"wide/C15",
                     geometry::ElementGeometry::load(std::string(TSESIM_SOURCE_DIR) + "/tests/sph/data/wide_C15.json"),
-                    {}};
+                    {}, mixing_revolutions};
   e.options.dx = 0.5e-3;
   e.options.packing_steps = 100;
   e.options.cell_length = cell_length;
@@ -53,6 +55,18 @@ TEST(ElementPointRunner, TheCellLengthIsTheCharacteristicRunsAndAMixingRunTakesT
   EXPECT_NEAR(longer.inputs(0, 0.0, false).at("cell_length_mm").get<double>(), element_mm, 0.5);
   EXPECT_NEAR(shortest.inputs(0, 0.0, true).at("cell_length_mm").get<double>(), element_mm, 0.5);
   EXPECT_NEAR(longer.inputs(0, 0.0, true).at("cell_length_mm").get<double>(), element_mm, 0.5);
+}
+
+// calibrate --element-mixing-rev: the element's own length of its mixing run is what that run simulates and is
+// cached under; its characteristic runs, which simulate no tracers, keep their keys.
+TEST(ElementPointRunner, AnElementsOwnMixingRevolutionsAreItsMixingRunsNotItsCharacteristicRuns) {
+  auto campaigns = wide_c15_runner({});
+  auto own = wide_c15_runner({}, 0.0, 3.0);
+  const double campaigns_rev = sph::ElementRunControl{}.mixing_revolutions;
+  ASSERT_NE(campaigns_rev, 3.0);
+  EXPECT_EQ(campaigns.inputs(0, 0.0, true).at("control").at("mixing_revolutions").get<double>(), campaigns_rev);
+  EXPECT_EQ(own.inputs(0, 0.0, true).at("control").at("mixing_revolutions").get<double>(), 3.0);
+  EXPECT_EQ(own.inputs(0, 50.0, false).dump(), campaigns.inputs(0, 50.0, false).dump());
 }
 
 }  // namespace
