@@ -94,6 +94,12 @@ class CalibrateCommand : public Command {
                                               "conveying element's plan aims beyond back-flow)")
         ->check(CLI::Range(1.01, 4.0));
     add_element_numerics_options(sub, dt_factor_, cell_mm_, "a mixing run takes the full element", control_);
+    sub.add_flag("--warm-start,!--no-warm-start", warm_.on,
+                 "Start each characteristic run after an element's first from the final flow of its last run (not a "
+                 "run input: the cache keys are unchanged, the summary names the source)");
+    sub.add_option("--warm-min-tau", warm_.min_relaxation_times,
+                   "Start-up minimum of a warm-started run, in relaxation times tau (a cold start's is --min-tau)")
+        ->check(CLI::PositiveNumber);
     sub.add_flag("--mixing", mixing_, "Run each element's mixing run (tracers) unless cached; without it the k values "
                                       "of cached mixing runs are kept");
     sub.add_option("--mixing-rev", mixing_rev_, "Revolutions of a mixing run after its tracers are set")
@@ -206,7 +212,7 @@ class CalibrateCommand : public Command {
     control.tracer_start_revolutions = tracer_start_rev_;
     control.box_m = box_mm_ * 1e-3;
     calib::ElementPointRunner runner(setups, control,
-                                     {checkpoint_min_ > 0 ? cache_dir / "partial" : fs::path(), 60.0 * checkpoint_min_});
+                                     {checkpoint_min_ > 0 ? cache_dir / "partial" : fs::path(), 60.0 * checkpoint_min_}, warm_);
     calib::RankLayout ranks{mpi_rank(), mpi_size(), allgather_strings};
     calib::PlanRule rule;
     rule.points = points_;
@@ -280,7 +286,8 @@ class CalibrateCommand : public Command {
                    {"overshoot", overshoot_}, {"extra_points", extra_points_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_}, {"element_mixing_rev", element_mixing_rev_},
                    {"tracer_start_rev", tracer_start_rev_}, {"box_mm", box_mm_}, {"quick", quick_},
                    {"dt_factor", dt_factor_}, {"cell_length_mm", cell_mm_},
-                   {"min_tau", control_.min_relaxation_times}, {"window_tau", control_.window_relaxation_times}},
+                   {"min_tau", control_.min_relaxation_times}, {"window_tau", control_.window_relaxation_times},
+                   {"warm_start", warm_.on}, {"warm_min_tau", warm_.min_relaxation_times}},
                   {{"library_written", write}, {"missing", missing}, {"failures", failures}});
     if (failures.empty() && missing.empty()) return 0;
     const std::string what =
@@ -368,6 +375,7 @@ class CalibrateCommand : public Command {
   double tol_ = sph::ElementRunControl{}.tolerance.relative, max_rev_ = sph::ElementRunControl{}.max_revolutions;
   double tol_abs_vstar_ = sph::ElementRunControl{}.tolerance.absolute;
   double mixing_rev_ = sph::ElementRunControl{}.mixing_revolutions;
+  calib::WarmStarts warm_;
   double tracer_start_rev_ = sph::ElementRunControl{}.tracer_start_revolutions;
   double box_mm_ = sph::ElementRunControl{}.box_m * 1e3;
   double checkpoint_min_ = 10.0;

@@ -12,8 +12,8 @@ namespace tsesim::calib {
 namespace fs = std::filesystem;
 
 ElementPointRunner::ElementPointRunner(std::vector<ElementRunSetup> elements, sph::ElementRunControl control,
-                                       PointCheckpoints checkpoints)
-    : elements_(std::move(elements)), control_(control), checkpoints_(std::move(checkpoints)) {}
+                                       PointCheckpoints checkpoints, WarmStarts warm)
+    : elements_(std::move(elements)), control_(control), checkpoints_(std::move(checkpoints)), warm_(warm) {}
 
 ElementPointRunner::Point& ElementPointRunner::point(std::size_t task, double fz, bool mixing, bool packed) {
   if (last_ && last_->task == task && last_->fz == fz && last_->mixing == mixing && (last_->packed || !packed))
@@ -40,9 +40,19 @@ nlohmann::json ElementPointRunner::inputs(std::size_t task, double fz, bool mixi
 }
 
 nlohmann::json ElementPointRunner::run(std::size_t task, double fz, bool mixing) {
-  const Point& p = point(task, fz, mixing, true);
+  const auto source = mixing || !warm_.on ? flows_.end() : flows_.find(task);
+  const bool warm = source != flows_.end();
+  // A warm start replaces the particles: the scene's need no packing.
+  const Point& p = point(task, fz, mixing, !warm);
   const auto& e = elements_[task];
-  sph::Simulation sim(p.scene.setup);
+  auto owned = std::make_unique<sph::Simulation>(p.scene.setup);
+  sph::Simulation& sim = *owned;
+  std::optional<sph::WarmStart> start;
+  if (warm) {
+    sim.continue_flow_of(*source->second.sim);
+    start = sph::WarmStart{source->second.fz, warm_.min_relaxation_times};
+    spdlog::info("{} f_z = {:g}: warm start from the flow at f_z = {:g}", e.element, fz, source->second.fz);
+  }
   spdlog::debug("{} f_z = {:g}: {} particles, dx = {:.4g} mm, dt = {:.3g} s", e.element, fz, sim.particles().size(),
                 p.scene.dx * 1e3, sim.dt());
   sph::ElementCheckpointing ck;
@@ -56,11 +66,12 @@ nlohmann::json ElementPointRunner::run(std::size_t task, double fz, bool mixing)
     if (!ck.dir.empty()) fs::remove_all(ck.dir);
   };
   try {
-    const auto r = sph::run_element(sim, p.scene, e.geometry, p.options, p.control, {}, ck);
+    const auto r = sph::run_element(sim, p.scene, e.geometry, p.options, p.control, {}, ck, start);
     auto summary = sph::element_run_summary(e.element, p.scene, sim, p.options, p.control, r);
     if (summary.contains("warnings"))
       for (const auto& w : summary["warnings"]) spdlog::warn("{} f_z = {:g}: {}", e.element, fz, w.get<std::string>());
     forget();
+    if (warm_.on && !mixing) flows_[task] = Flow{fz, std::move(owned)};
     return summary;
   } catch (...) {
     forget();

@@ -3,6 +3,8 @@
 // cache lookup and the run. Characteristic runs simulate the element's shortest period; mixing runs the whole
 // element at f_z = 0 with tracers, as `tsesim element --mixing` does.
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,10 +33,17 @@ struct PointCheckpoints {
   double interval_s = 600.0;
 };
 
+// Warm starts (sph::WarmStart): each characteristic run after the first of its element goes on from the final flow
+// of the element's last run in this process, which is kept in memory meanwhile. Off: every run starts from rest.
+struct WarmStarts {
+  bool on = false;
+  double min_relaxation_times = sph::WarmStart{}.min_relaxation_times;
+};
+
 class ElementPointRunner {
  public:
   ElementPointRunner(std::vector<ElementRunSetup> elements, sph::ElementRunControl control,
-                     PointCheckpoints checkpoints = {});
+                     PointCheckpoints checkpoints = {}, WarmStarts warm = {});
   nlohmann::json inputs(std::size_t task, double fz, bool mixing);
   nlohmann::json run(std::size_t task, double fz, bool mixing);
   // Bound to this object, which must outlive it.
@@ -55,7 +64,13 @@ class ElementPointRunner {
   std::vector<ElementRunSetup> elements_;
   sph::ElementRunControl control_;
   PointCheckpoints checkpoints_;
+  WarmStarts warm_;
   std::optional<Point> last_;  // the scene of the last point asked about
+  struct Flow {
+    double fz;
+    std::unique_ptr<sph::Simulation> sim;
+  };
+  std::map<std::size_t, Flow> flows_;  // per task, the final flow of its last characteristic run (warm starts)
 };
 
 }  // namespace tsesim::calib

@@ -93,7 +93,9 @@ EOF
 # One setting of the library's C15 plan changed at a time, at the library's spacing (DESIGN.md §7 ideas 1-4): the
 # cell, the speed of sound, the time-step factor and the clocks of steady-state detection and averaging. NAME|ARGS,
 # no commas (they become CSV fields). ARGS after "plain:" replace the library's settings instead of adding to them:
-# calibrate --quick, and the --quick of sitting 11 that the front replaced.
+# calibrate --quick, and the --quick of sitting 11 that the front replaced. ARGS after "fresh:" are added to the
+# library's settings and run in a cache of their own, every time: a warm start is not a run input, so cached runs
+# from rest would answer it.
 element_sweep_variants() {
   cat <<'EOF'
 library settings|
@@ -104,6 +106,7 @@ cell 15 mm (whole element)|--cell-length-mm 15
 window 1 tau|--window-tau 1
 window 4 tau|--window-tau 4
 steady after 20 tau|--min-tau 20
+warm start from the last point (idea 5)|fresh: --warm-start
 calibrate --quick|plain: --quick
 old --quick: dx 0.3 mm and thesis numerics|plain: --dx-mm 0.3 --tol 0.1 --max-rev 0.5 --points 3
 EOF
@@ -123,16 +126,22 @@ element_c15_sweeps() {
   [ "$MODE" = full ] || only=--cached-only
   while IFS='|' read -r name args; do
     n=$((n + 1))
-    bench_note "element: C15 at dx = $dx mm, $name${only:+ (cached runs only)}"
+    local note=${only:+ (cached runs only)}
+    [ "${args#fresh:}" = "$args" ] || note=" (run here, in a cache of its own)"
+    bench_note "element: C15 at dx = $dx mm, $name$note"
+    local lib="$dir/lib_v$n.json"
     # shellcheck disable=SC2086 # $args is a list of options, $only one flag or nothing
     if ! if [ "${args#plain:}" != "$args" ]; then
       "$TSESIM" -q -j1 calibrate --machine nano16 --elements C15 ${args#plain:} $only --cache "$dir/runs" \
-        --output "$dir/lib_v$n.json" -o "$dir/cal_v$n"
+        --output "$lib" -o "$dir/cal_v$n"
+    elif [ "${args#fresh:}" != "$args" ]; then
+      lib="$dir/fresh_v$n/lib_v$n.json"
+      element_c15_calibrate "$dx" "$dir/fresh_v$n" "v$n" "" ${args#fresh:}
     else element_c15_calibrate "$dx" "$dir" "v$n" "$only" $args; fi >"$dir/.calibrate.log" 2>&1; then
       record_failure "element sweep: C15 $name: calibrate failed: $(grep -m3 error "$dir/.calibrate.log" | tr '\n' ' ')"
       continue
     fi
-    line=$(element_c15_line "$dir/lib_v$n.json")
+    line=$(element_c15_line "$lib")
     [ -n "$base" ] || base=$line
     rows+="$name,${args:-none},$line,$(element_errors "$base" "$line"),$(element_errors "${ELEMENT_REFERENCE#*,}" "$line")"$'\n'
   done < <(element_sweep_variants)
@@ -159,7 +168,9 @@ GP
 
 The library's C15 plan at dx = $dx mm (as above) with one setting changed; then \`calibrate --quick\` as it is, and
 the --quick that it replaced (dx 0.3 mm with the element run's own defaults: thesis p_bg, plain continuity; tol 0.1,
-at most 0.5 rev), whose "change" mixes all of that. Options marked "plain:" are the whole set. The runs are cached in
+at most 0.5 rev), whose "change" mixes all of that. Options marked "plain:" are the whole set; "fresh:" runs every
+time in a cache of its own (the warm start is not a run input, so the runs from rest would answer it from the
+cache), and its plan fits its own points only, where the others also fit every cached point of their spacing. The runs are cached in
 \`bench/element_runs/nano16/\`${only:+ and refitted here (\`--cached-only\`; \`--full\` runs what is missing)}.
 "Change" is against the library settings at the same spacing (the setting's own effect), "error" against the
 finest spacing above, ${ELEMENT_REFERENCE%%,*} mm; the largest of the four in bold. Plot: \`element_sweeps.png\` (open
@@ -241,7 +252,7 @@ section_element() {
 | Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | `tsesim calibrate` with the library's settings and `--dx-mm 0.15` on the shipped cache (README "Status") | measured: 134 min of runs on 1-2 threads, aim missed; the front's reference |
 | Element sweeps of dx, c, time-step factor, cell length, averaging window | the two tables above | measured on C15 (dx at the library's settings, the rest at dx = 0.4 mm) |
 | DESIGN.md §7 ideas 1-4 (smallest periodic cell, c, time-step factor, steady-state detection and window) | the sweep table above | on and off, or two settings each, on C15; the time step is a fixed factor on the limits, not adaptive |
-| DESIGN.md §7 idea 5 (warm start from a converged field) | - | not implemented: every point starts from a packed lattice |
+| DESIGN.md §7 idea 5 (warm start from a converged field) | the sweep table above (`--warm-start`) | on and off on C15; off by default, as it saves no steps there (README "Benchmarks") |
 | DESIGN.md §7 idea 6 (cell lists, sorting, OpenMP, MPI slabs; a skin to rebuild lists rarely) | `tsesim sph channel_3d_benchmark`; the step-cost table above | OpenMP and MPI in the throughput table above; the skin on and off in the step-cost table |
 | DESIGN.md §7 ideas 7, 8 (wall terms only within the support; tracers only when asked) | the step-cost table above | idea 7 always on (no off switch: beyond the support its terms are zero); the distance table off, and tracers sampled, measured as step cost |
 | Defaults of `tsesim calibrate` and `--quick`, and the error each buys | the sweep table above (`calibrate --quick` row) | README "Benchmarks" |

@@ -89,6 +89,10 @@ nlohmann::json element_run_summary(const std::string& element, const ElementScen
   summary["wall_time_s"] = r.wall_seconds;
   summary["stop_reason"] = r.stop_reason;
   if (r.resumed) summary["resumed_from_checkpoint"] = true;  // its wall time is the sum of its parts
+  if (r.warm_start)
+    summary["warm_start"] = {{"from_fz_m_s2", r.warm_start->from_fz},
+                             {"min_relaxation_times", r.warm_start->min_relaxation_times},
+                             {"start_time_s", r.start_time}};
   summary["relaxation_time_s"] = r.clock.relaxation;
   summary["averaging_window_s"] = r.clock.window;
   summary["max_density_deviation"] = r.max_density_deviation;

@@ -105,15 +105,21 @@ diag::DecayFit tracer_decay_fit(std::span<const double> N, std::span<const doubl
 
 ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const geometry::ElementGeometry& g,
                              const ElementRunOptions& o, const ElementRunControl& c, const StepObserver& observer,
-                             const ElementCheckpointing& checkpoints) {
+                             const ElementCheckpointing& checkpoints, const std::optional<WarmStart>& warm) {
+  if (warm && c.mixing) throw std::logic_error("a mixing run is never warm-started");
   const auto& m = g.machine();
   const diag::Scales scales{o.viscosity, o.speed_rps, m.barrel_bore, scene.cell_length};
   const RunClock clock = run_clock(g, o, c);
   const double window = clock.window, sample_dt = clock.sample;
   const double rev_time = 1.0 / o.speed_rps;
-  const double t_min = std::max(c.min_revolutions * rev_time, c.min_relaxation_times * clock.relaxation);
+  const auto min_time = [&](double relaxation_times) {
+    return std::max(c.min_revolutions * rev_time, relaxation_times * clock.relaxation);
+  };
 
   ElementRunProgress run;
+  run.t_start = sim.time();
+  run.t_min = min_time(warm ? warm->min_relaxation_times : c.min_relaxation_times);
+  run.warm_start = warm;
   run.next_sample = sample_dt;
   run.next_check = window;
   run.t_end = c.max_revolutions * rev_time;
@@ -121,20 +127,27 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   if (!checkpoints.dir.empty()) {
     if (auto saved = load_element_run(checkpoints.dir, sim)) {
       run = std::move(*saved);
+      if (run.t_min < 0.0)  // a progress file of an earlier version: a run from rest
+        run.t_min = min_time(c.min_relaxation_times);
       resumed = true;
       spdlog::info("element {}: resumed from {} at {:.4g} rev", g.element().name, checkpoints.dir.string(),
                    sim.time() * o.speed_rps);
     }
   }
+  // The run's own clock: from its start, which a warm start takes from its source.
+  const double t_min = run.t_min;
+  const auto run_time = [&] { return sim.time() - run.t_start; };
   ElementRunResult& r = run.result;
   r.resumed = resumed;
+  r.warm_start = run.warm_start;
+  r.start_time = run.t_start;
   r.dp_star = diag::pressure_star(diag::pressure_rise(scene.cell_length, o.density, o.fz), scales);
   r.clock = clock;
 
   Progress progress(fmt::format("element {}", g.element().name), c.mixing ? c.tracer_start_revolutions + c.mixing_revolutions
                                                                           : c.max_revolutions,
                     "rev");
-  if (resumed) progress.resumed_at(sim.time() * o.speed_rps);
+  if (resumed) progress.resumed_at(run_time() * o.speed_rps);
   if (run.tracers_set) progress.set_total(run.t_end * o.speed_rps);
   if (!c.mixing) progress.may_stop_at(t_min * o.speed_rps);
   SegregationSampler sampler(scene, g, c);
@@ -175,11 +188,11 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
                 static_cast<double>(sim.particles().size()) / (scene.free_area * scene.cell_length)
           : 0.0;
   observe();
-  while (sim.time() < run.t_end) {
+  while (run_time() < run.t_end) {
     if (!checkpoints.dir.empty() && seconds_since(last_checkpoint) >= checkpoints.interval_wall_s) save();
     sim.step();
     observe();
-    const double t = sim.time();
+    const double t = run_time();
     if (t >= run.next_sample) {
       run.next_sample += sample_dt;
       r.t.push_back(t);
@@ -263,7 +276,7 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   for (std::size_t i = r.v.startup.index; i < run.density_deviation.size(); ++i)
     r.max_density_deviation = std::max(r.max_density_deviation, run.density_deviation[i]);
   r.steps = sim.steps();
-  r.revolutions = sim.time() * o.speed_rps;
+  r.revolutions = run_time() * o.speed_rps;
   const double this_part = seconds_since(t0);
   r.wall_seconds = run.wall_seconds + this_part;
   // The rates are those of this part of a resumed run: the counters are, and so is its time.

@@ -11,6 +11,7 @@
 #include <array>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -68,6 +69,17 @@ RunClock run_clock(const geometry::ElementGeometry& g, const ElementRunOptions& 
 // calibration's plots) recomputes.
 diag::DecayFit tracer_decay_fit(std::span<const double> N, std::span<const double> S, double S_random);
 
+// A warm start (DESIGN.md §7 idea 5): the run goes on from the final flow of another point of the same scene at
+// another f_z (Simulation::continue_flow_of). What has to settle is the change between the two flows, not a flow
+// set up from rest with its pressure waves, so the start-up minimum is shorter; the start-up detection and the
+// convergence of the averages still decide when the run stops. A characteristic run's result does not depend on
+// where it started beyond the scatter between runs (`bench/sections/element.sh` measures it on C15), so a warm start
+// is not a run input: it is reported, not part of the cache key.
+struct WarmStart {
+  double from_fz = 0.0;                // [m/s2] of the source run
+  double min_relaxation_times = 4.0;   // in τ, in place of ElementRunControl::min_relaxation_times
+};
+
 struct ElementRunResult {
   std::vector<double> t, v_star, p_star;
   diag::SeriesAnalysis v, p;
@@ -81,6 +93,8 @@ struct ElementRunResult {
   double particle_steps_per_s = 0.0, pairs_per_s = 0.0;
   std::string stop_reason;
   bool resumed = false;      // continued from a checkpoint
+  std::optional<WarmStart> warm_start;
+  double start_time = 0.0;   // [s] the simulation's time at the run's start (a warm start's: its source's end)
   RunClock clock{};
   double max_density_deviation = 0.0;  // max |ρ/ρ0 − 1| over the samples after the start-up of V*
   MixingResult mixing;
@@ -89,6 +103,9 @@ struct ElementRunResult {
 // Called before the first step and after every step, for output that has to be written during the run.
 using StepObserver = std::function<void(const Simulation&)>;
 
+// `sim` is at its start: fresh, or continued from another point's flow (`warm`), in which case the run's clock
+// starts at sim.time(). A mixing run is never warm-started: its tracers need the flow of its own f_z from the start.
+//
 // Checkpoints of a run (element_run_checkpoint.hpp): written to `dir` every `interval_wall_s` of wall time, and
 // resumed from there when `dir` holds one, so a killed run loses at most one interval. They never change what the
 // run computes.
@@ -99,6 +116,7 @@ struct ElementCheckpointing {
 
 ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const geometry::ElementGeometry& g,
                              const ElementRunOptions& o, const ElementRunControl& c,
-                             const StepObserver& observer = {}, const ElementCheckpointing& checkpoints = {});
+                             const StepObserver& observer = {}, const ElementCheckpointing& checkpoints = {},
+                             const std::optional<WarmStart>& warm = std::nullopt);
 
 }  // namespace tsesim::sph

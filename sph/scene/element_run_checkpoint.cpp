@@ -89,6 +89,8 @@ json progress_json(const Simulation& sim, const ElementRunProgress& p) {
          {"next_check", p.next_check},
          {"next_seg", p.next_seg},
          {"t_end", p.t_end},
+         {"t_start", p.t_start},
+         {"t_min", p.t_min},
          {"wall_seconds", p.wall_seconds},
          {"tracer_time", m.tracer_time},
          {"N", m.N}};
@@ -97,6 +99,9 @@ json progress_json(const Simulation& sim, const ElementRunProgress& p) {
     j["last"].push_back(segregation_json(m.last[k]));
   }
   for (const auto& s : p.snapshots) j["snapshots"].push_back(snapshot_json(s));
+  if (p.warm_start)
+    j["warm_start"] = {{"from_fz_m_s2", p.warm_start->from_fz},
+                       {"min_relaxation_times", p.warm_start->min_relaxation_times}};
   return j;
 }
 
@@ -115,6 +120,11 @@ ElementRunProgress progress_from(const json& j) {
   p.next_check = j.at("next_check");
   p.next_seg = j.at("next_seg");
   p.t_end = j.at("t_end");
+  // Progress files of earlier versions lack the start (0: runs started from rest) and the minimum (the caller's).
+  p.t_start = j.value("t_start", 0.0);
+  p.t_min = j.value("t_min", -1.0);
+  if (j.contains("warm_start"))
+    p.warm_start = WarmStart{j["warm_start"].at("from_fz_m_s2"), j["warm_start"].at("min_relaxation_times")};
   p.wall_seconds = j.at("wall_seconds");
   r.mixing.tracer_time = j.at("tracer_time");
   j.at("N").get_to(r.mixing.N);

@@ -18,7 +18,10 @@ struct ElementRunProgress {
   ElementRunResult result;  // its series (t, V*, P* and parts, mixing N and S, the last segregation sample)
   std::vector<double> density_deviation;
   bool tracers_set = false, flow_converged = false;
+  // Times of the run's own clock (from t_start, the simulation's time at its start), but t_start.
   double next_sample = 0.0, next_check = 0.0, next_seg = 0.0, t_end = 0.0;
+  double t_start = 0.0, t_min = 0.0;
+  std::optional<WarmStart> warm_start;
   std::vector<diag::TracerSnapshot> snapshots;
   double wall_seconds = 0.0;  // of the run before this checkpoint, summed over its resumes
 };

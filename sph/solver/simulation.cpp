@@ -95,6 +95,35 @@ Simulation::Simulation(Setup setup)
   last_kinetic_ = kinetic_energy();
 }
 
+void Simulation::continue_flow_of(const Simulation& source) {
+  const auto& q = source.p_;
+  if (q.size() != p_.size() || source.s_.numerics.dx != s_.numerics.dx || source.mass_ != mass_ ||
+      source.s_.walls.size() != s_.walls.size())
+    throw InputError(fmt::format("a warm start needs a simulation of the same scene: {} particles of {:.4g} kg at "
+                                 "dx = {:.4g} mm, against {} of {:.4g} kg at {:.4g} mm",
+                                 q.size(), source.mass_, source.s_.numerics.dx * 1e3, p_.size(), mass_,
+                                 s_.numerics.dx * 1e3));
+  p_.x = q.x;
+  p_.y = q.y;
+  p_.z = q.z;
+  p_.vx = q.vx;
+  p_.vy = q.vy;
+  p_.vz = q.vz;
+  p_.rho = q.rho;
+  p_.label = q.label;
+  // As a start from these particles at rest would be set up (the constructor), at the source's time, where the
+  // walls are: the rates are this simulation's, with its body force.
+  p_.vtx = p_.vx;
+  p_.vty = p_.vy;
+  p_.vtz = p_.vz;
+  p_.rhot = p_.rho;
+  t_ = source.t_;
+  inside_solid_ = 0;
+  list_.rebuild(p_, ranks_, threads_);
+  evaluate_rates();
+  last_kinetic_ = kinetic_energy();
+}
+
 void Simulation::step() {
   const double dt = dt_, half = 0.5 * dt;
   const long n = static_cast<long>(p_.size());

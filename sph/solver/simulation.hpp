@@ -99,6 +99,11 @@ class Simulation {
   // Neighbour list builds since construction (one at the start, then one whenever the skin is used up).
   long neighbour_list_builds() const { return list_.rebuilds(); }
 
+  // A warm start (DESIGN.md §7 idea 5): the particles and time of `source`, a simulation of the same scene and
+  // numerics, under this one's body force, from which the next steps go on as from a start; the step count and work
+  // counters stay this simulation's. Throws InputError when `source` has other particles or another spacing.
+  void continue_flow_of(const Simulation& source);
+
   // Binary checkpoint of the complete state; load() requires the same setup (particle count, numerics).
   void save_checkpoint(const std::filesystem::path& path) const;
   void load_checkpoint(const std::filesystem::path& path);

@@ -14,7 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 ElementPointRunner wide_c15_runner(PointCheckpoints checkpoints, double cell_length = 0.0,
-                                   std::optional<double> mixing_revolutions = std::nullopt) {
+                                   std::optional<double> mixing_revolutions = std::nullopt, WarmStarts warm = {}) {
   ElementRunSetup e{"wide/C15",
                     geometry::ElementGeometry::load(std::string(TSESIM_SOURCE_DIR) + "/tests/sph/data/wide_C15.json"),
                     {}, mixing_revolutions};
@@ -23,7 +23,10 @@ ElementPointRunner wide_c15_runner(PointCheckpoints checkpoints, double cell_len
   e.options.cell_length = cell_length;
   sph::ElementRunControl c;
   c.max_revolutions = 0.0008;  // about 40 steps
-  return ElementPointRunner({e}, c, std::move(checkpoints));
+  c.mixing_revolutions = 0.0004;
+  c.tracer_start_revolutions = 0.0;
+  c.box_m = 1.5e-3;
+  return ElementPointRunner({e}, c, std::move(checkpoints), warm);
 }
 
 TEST(ElementPointRunner, CheckpointsChangeNothingAndAFinishedRunLeavesNone) {
@@ -62,11 +65,34 @@ TEST(ElementPointRunner, TheCellLengthIsTheCharacteristicRunsAndAMixingRunTakesT
 TEST(ElementPointRunner, AnElementsOwnMixingRevolutionsAreItsMixingRunsNotItsCharacteristicRuns) {
   auto campaigns = wide_c15_runner({});
   auto own = wide_c15_runner({}, 0.0, 3.0);
-  const double campaigns_rev = sph::ElementRunControl{}.mixing_revolutions;
-  ASSERT_NE(campaigns_rev, 3.0);
-  EXPECT_EQ(campaigns.inputs(0, 0.0, true).at("control").at("mixing_revolutions").get<double>(), campaigns_rev);
-  EXPECT_EQ(own.inputs(0, 0.0, true).at("control").at("mixing_revolutions").get<double>(), 3.0);
+  const auto mixing_revolutions = [](ElementPointRunner& r) {
+    return r.inputs(0, 0.0, true).at("control").at("mixing_revolutions").get<double>();
+  };
+  EXPECT_NE(mixing_revolutions(campaigns), 3.0);
+  EXPECT_EQ(mixing_revolutions(own), 3.0);
   EXPECT_EQ(own.inputs(0, 50.0, false).dump(), campaigns.inputs(0, 50.0, false).dump());
+}
+
+// calibrate --warm-start: an element's later characteristic runs go on from the flow of its last one, at that
+// run's time (the walls are where that flow left them), with their own clock; the cache keys are the cold runs'.
+// A mixing run always starts from rest.
+TEST(ElementPointRunner, AWarmStartGoesOnFromTheElementsLastFlowAndKeepsTheCacheKey) {
+  auto cold = wide_c15_runner({});
+  auto warm = wide_c15_runner({}, 0.0, std::nullopt, {true, 4.0});
+  const auto first = warm.run(0, 0.0, false);
+  EXPECT_FALSE(first.contains("warm_start")) << "the element's first run has no flow to start from";
+  const auto second = warm.run(0, 50.0, false);
+  ASSERT_TRUE(second.contains("warm_start"));
+  EXPECT_EQ(second.at("warm_start").at("from_fz_m_s2").get<double>(), 0.0);
+  // It starts where the first run's flow ended, and counts its own steps and revolutions as a run from rest does.
+  const double rev_time = 1.0 / sph::ElementRunOptions{}.speed_rps;
+  EXPECT_NEAR(second.at("warm_start").at("start_time_s").get<double>(),
+              first.at("revolutions").get<double>() * rev_time, 1e-12);
+  const auto cold_second = cold.run(0, 50.0, false);
+  EXPECT_EQ(second.at("steps").get<long>(), cold_second.at("steps").get<long>());
+  EXPECT_NEAR(second.at("revolutions").get<double>(), cold_second.at("revolutions").get<double>(), 1e-12);
+  EXPECT_EQ(warm.inputs(0, 50.0, false).dump(), cold.inputs(0, 50.0, false).dump());
+  EXPECT_FALSE(warm.run(0, 0.0, true).contains("warm_start"));
 }
 
 }  // namespace

@@ -99,6 +99,48 @@ TEST(ElementRunResume, AKilledAndResumedRunEqualsTheUninterruptedOneBitForBit) {
   fs::remove_all(dir);
 }
 
+// A warm-started characteristic run (element_run.hpp's WarmStart) keeps its own clock across a resume: its start
+// time and start-up minimum travel in the progress file, and the resumed run need not have the source's flow.
+TEST(ElementRunResume, AWarmStartedRunResumesWithItsOwnClock) {
+  Case k;
+  k.c.mixing = false;
+  k.c.max_revolutions = 0.002;
+  Simulation source(k.scene.setup);
+  run_element(source, k.scene, wide_c15(), k.o, k.c);
+  const WarmStart warm{0.0, 3.0};
+  ElementRunOptions o = k.o;
+  o.fz = 80.0;
+  ElementScene scene = make_element_scene(wide_c15(), o);
+  Simulation whole_sim(scene.setup);
+  whole_sim.continue_flow_of(source);
+  const ElementRunResult whole = run_element(whole_sim, scene, wide_c15(), o, k.c, {}, {}, warm);
+  ASSERT_GT(whole.start_time, 0.0);
+  ASSERT_GT(whole.steps, 30);
+
+  const fs::path dir = fs::temp_directory_path() / "tsesim_test_element_resume_warm";
+  fs::remove_all(dir);
+  struct Killed {};
+  Simulation first_sim(scene.setup);
+  first_sim.continue_flow_of(source);
+  const long kill_step = whole.steps / 2;
+  const auto kill_at = [&](const Simulation& s) {
+    if (s.steps() == kill_step) throw Killed{};
+  };
+  EXPECT_THROW(run_element(first_sim, scene, wide_c15(), o, k.c, kill_at, {dir, 0.0}, warm), Killed);
+  Simulation resumed_sim(scene.setup);  // from rest: the checkpoint holds the flow
+  const ElementRunResult resumed = run_element(resumed_sim, scene, wide_c15(), o, k.c, {}, {dir, 1e9});
+  EXPECT_TRUE(resumed.resumed);
+  ASSERT_TRUE(resumed.warm_start.has_value());
+  EXPECT_EQ(resumed.warm_start->min_relaxation_times, 3.0);
+  EXPECT_EQ(resumed.start_time, whole.start_time);
+  EXPECT_EQ(resumed.steps, whole.steps);
+  EXPECT_EQ(resumed.revolutions, whole.revolutions);
+  EXPECT_EQ(resumed.t, whole.t);
+  EXPECT_EQ(resumed.v_star, whole.v_star);
+  EXPECT_EQ(resumed_sim.particles().x, whole_sim.particles().x);
+  fs::remove_all(dir);
+}
+
 TEST(ElementRunResume, AProgressFileOfAnotherKindIsAnInputErrorNamingIt) {
   Case k;
   const fs::path dir = fs::temp_directory_path() / "tsesim_test_element_resume_bad";

@@ -51,8 +51,9 @@ void expect_list_holds_every_pair(const NeighbourList& list, const Particles& p)
       if (j == i) continue;
       double d[3] = {p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]};
       for (int a : {0, 2}) d[a] -= len[a] * std::round(d[a] / len[a]);
-      if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < kSupport * kSupport)
+      if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < kSupport * kSupport) {
         ASSERT_EQ(listed.count(j), 1u) << "pair " << i << ", " << j << " in reach but not listed";
+      }
     }
   }
 }
