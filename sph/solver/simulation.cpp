@@ -86,13 +86,7 @@ Simulation::Simulation(Setup setup)
 
   pr_.assign(n, 0.0);
   inv_rho_.assign(n, 0.0);
-  p_.vtx = p_.vx;
-  p_.vty = p_.vy;
-  p_.vtz = p_.vz;
-  p_.rhot = p_.rho;
-  list_.rebuild(p_, ranks_, threads_);
-  evaluate_rates();
-  last_kinetic_ = kinetic_energy();
+  start_from_state();
 }
 
 void Simulation::continue_flow_of(const Simulation& source) {
@@ -103,22 +97,21 @@ void Simulation::continue_flow_of(const Simulation& source) {
                                  "dx = {:.4g} mm, against {} of {:.4g} kg at {:.4g} mm",
                                  q.size(), source.mass_, source.s_.numerics.dx * 1e3, p_.size(), mass_,
                                  s_.numerics.dx * 1e3));
-  p_.x = q.x;
-  p_.y = q.y;
-  p_.z = q.z;
-  p_.vx = q.vx;
-  p_.vy = q.vy;
-  p_.vz = q.vz;
-  p_.rho = q.rho;
+  for (auto field : {&Particles::x, &Particles::y, &Particles::z, &Particles::vx, &Particles::vy, &Particles::vz,
+                     &Particles::rho})
+    p_.*field = q.*field;
   p_.label = q.label;
-  // As a start from these particles at rest would be set up (the constructor), at the source's time, where the
-  // walls are: the rates are this simulation's, with its body force.
+  // At the source's time, where its walls are; the rates are this simulation's, with its body force.
+  t_ = source.t_;
+  inside_solid_ = 0;
+  start_from_state();
+}
+
+void Simulation::start_from_state() {
   p_.vtx = p_.vx;
   p_.vty = p_.vy;
   p_.vtz = p_.vz;
   p_.rhot = p_.rho;
-  t_ = source.t_;
-  inside_solid_ = 0;
   list_.rebuild(p_, ranks_, threads_);
   evaluate_rates();
   last_kinetic_ = kinetic_energy();

@@ -110,6 +110,9 @@ class Simulation {
 
  private:
   void evaluate_rates();
+  // A start from the particles' state: the predicted values of the first step equal it, the lists and rates are
+  // built from it.
+  void start_from_state();
   template <class K, bool Diffuse>
   void evaluate_rates_with();
   void check_stability();
