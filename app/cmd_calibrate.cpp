@@ -155,10 +155,10 @@ class CalibrateCommand : public Command {
       if (n != std::floor(n) || n < 2 || n > 20)
         throw InputError(fmt::format("--element-points {}={:g}: expected a whole number of points from 2 to 20", id, n));
     const auto extra_of = per_element(element_extra_points_, "--element-extra-points", "N", true);
-    const auto mixing_rev_of = per_element(element_mixing_rev_, "--element-mixing-rev", "R");
     for (const auto& [id, n] : extra_of)
       if (n != std::floor(n) || n > 10)
         throw InputError(fmt::format("--element-extra-points {}={:g}: expected a whole number from 0 to 10", id, n));
+    const auto mixing_rev_of = per_element(element_mixing_rev_, "--element-mixing-rev", "R");
     for (const auto& id : sel.simulate) {
       const std::string ref = machine_ + "/" + id;
       auto g = geometry::ElementGeometry::load(ref);

@@ -131,7 +131,7 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
         run.t_min = min_time(c.min_relaxation_times);
       resumed = true;
       spdlog::info("element {}: resumed from {} at {:.4g} rev", g.element().name, checkpoints.dir.string(),
-                   sim.time() * o.speed_rps);
+                   (sim.time() - run.t_start) * o.speed_rps);
     }
   }
   // The run's own clock: from its start, which a warm start takes from its source.
