@@ -10,6 +10,9 @@
 
 namespace tsesim::app {
 
+inline constexpr const char* kShiftingHelp =
+    "Particle shifting (delta+-SPH, Sun et al. 2017) at this multiple of the tip speed pi D n; 0: none";
+
 // `cell_length_mm` stays in mm (0: the element's shortest period) and the command turns it into the scene's
 // metres; what it means for a mixing run is the command's to say, in `cell_help`.
 void add_element_numerics_options(CLI::App& sub, double& dt_factor, double& cell_length_mm, const std::string& cell_help,

@@ -58,6 +58,7 @@ nlohmann::json element_run_inputs(const std::string& element, const ElementScene
   // Only when set, so that the runs cached before the option keep their keys.
   if (o.hold_free_volume) inputs["hold_free_volume"] = true;
   if (o.density_diffusion_delta > 0.0) inputs["density_diffusion_delta"] = o.density_diffusion_delta;
+  if (o.shifting_over_tip_speed > 0.0) inputs["shifting_over_tip_speed"] = o.shifting_over_tip_speed;
   inputs["control"] = element_run_control_json(c);
   return inputs;
 }

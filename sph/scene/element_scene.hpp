@@ -44,6 +44,8 @@ struct ElementRunOptions {
   double repulsion_r0_over_dx = 0.125;
   // Numerics::density_diffusion_delta (delta-SPH); 0: the thesis' plain continuity.
   double density_diffusion_delta = 0.0;
+  // Particle shifting (Numerics::shifting_speed) at this multiple of the screws' tip speed π D n; 0: none.
+  double shifting_over_tip_speed = 0.0;
   // The guard's limit on max |ρ/ρ0 − 1| over all particles (GuardLimits). Not a run input: a run that finishes is the
   // same whatever its guard.
   double max_density_deviation = GuardLimits{}.max_density_deviation;

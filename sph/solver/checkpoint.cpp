@@ -39,6 +39,7 @@ class Reader {
   void get_array(std::vector<T>& a) {
     take(a.data(), a.size() * sizeof(T));
   }
+  bool at_end() const { return pos_ == d_.size(); }
 
  private:
   void take(void* dst, std::size_t n) {
@@ -80,6 +81,11 @@ void Simulation::save_checkpoint(const std::filesystem::path& path) const {
     put(out, wall_force_[w].y());
     put(out, wall_force_[w].z());
     put(out, wall_torque_[w]);
+  }
+  // A shifting run's trailer: files of runs without shifting stay as they were.
+  if (!shift_x_.empty()) {
+    put(out, s_.numerics.shifting_speed);
+    for (const auto* a : {&shift_x_, &shift_y_, &shift_z_}) put_array(out, *a);
   }
   write_file_atomic(path, out);
 }
@@ -125,6 +131,12 @@ void Simulation::load_checkpoint(const std::filesystem::path& path) {
     wall_force_[w] = Vec3(fx, fy, fz);
     wall_torque_[w] = r.get<double>();
   }
+  const double shifting = r.at_end() ? 0.0 : r.get<double>();
+  if (shifting != s_.numerics.shifting_speed)
+    throw InputError(fmt::format("checkpoint {}: written with a particle shifting speed of {} m/s, this run has {}",
+                                 path.string(), shifting, s_.numerics.shifting_speed));
+  for (auto* a : {&shift_x_, &shift_y_, &shift_z_})
+    if (!a->empty()) r.get_array(*a);
 }
 
 }  // namespace tsesim::sph

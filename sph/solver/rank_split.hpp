@@ -5,11 +5,11 @@
 // each slab are then gathered by all ranks. The particle rates are therefore bit-identical to one rank's;
 // only the wall force sums are added in another order (round-off). With one rank (or MPI never started)
 // this is a no-op.
+#include <span>
 #include <utility>
 #include <vector>
 
 #include "sph/solver/cell_grid.hpp"
-#include "sph/solver/particles.hpp"
 
 namespace tsesim::sph {
 
@@ -19,8 +19,9 @@ class RankSplit {
   int ranks() const { return ranks_; }
   // The cells [first, last) whose rates this rank evaluates.
   std::pair<int, int> own_cells(const CellGrid& grid) const { return cells_of(grid, rank_); }
-  // Gives every rank the density rates and accelerations of all slabs.
-  void gather_rates(const CellGrid& grid, Particles& p);
+  // Gives every rank the per-particle values of `fields` that each slab evaluated (the density rates and
+  // accelerations, and the shifts of a run that shifts its particles).
+  void gather(const CellGrid& grid, std::span<std::vector<double>* const> fields);
   // True on every rank when `flag` is true on any (a signal may reach the ranks a step apart).
   bool any(bool flag) const;
   // Sums `n` doubles over all ranks in place.

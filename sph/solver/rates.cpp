@@ -8,22 +8,24 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
 
 #include "sph/solver/simulation.hpp"
 
 namespace tsesim::sph {
 
 void Simulation::evaluate_rates() {
-  const bool diffuse = s_.numerics.density_diffusion_delta > 0.0;
-  with_kernel(s_.numerics.kernel, [this, diffuse](auto k) {
+  const bool diffuse = s_.numerics.density_diffusion_delta > 0.0, shift = !shift_x_.empty();
+  with_kernel(s_.numerics.kernel, [this, diffuse, shift](auto k) {
+    using K = decltype(k);
     if (diffuse)
-      evaluate_rates_with<decltype(k), true>();
+      shift ? evaluate_rates_with<K, true, true>() : evaluate_rates_with<K, true, false>();
     else
-      evaluate_rates_with<decltype(k), false>();
+      shift ? evaluate_rates_with<K, false, true>() : evaluate_rates_with<K, false, false>();
   });
 }
 
-template <class K, bool Diffuse>
+template <class K, bool Diffuse, bool Shift>
 void Simulation::evaluate_rates_with() {
   auto& p = p_;
   const long n = static_cast<long>(p.size());
@@ -59,6 +61,7 @@ void Simulation::evaluate_rates_with() {
   const double p_bg = fl.background_pressure;
   const double rep_scale = fl.sound_speed * fl.sound_speed / h;
   const double t = t_;
+  const double shift_scale = -4.0 * h_ * s_.numerics.shifting_speed * dt_, max_shift = kMaxShiftOverDx * nm.dx;
   const NearestImage image = list_.image();
   std::fill(wall_scratch_.begin(), wall_scratch_.end(), 0.0);
   std::array<Vec3, kMaxWalls> spin, axis_point, axis_dir;
@@ -80,7 +83,7 @@ void Simulation::evaluate_rates_with() {
       const double rhoi = p.rhot[i], pi = p.p[i], inv_rhoi = inv_rho[i];
       const double pri = pr[i];
       const double ri = pri < 0.0 ? eps_neg * -pri : 0.0;
-      double drho = 0, diff = 0, ax = 0, ay = 0, az = 0;
+      double drho = 0, diff = 0, ax = 0, ay = 0, az = 0, sx = 0, sy = 0, sz = 0;
       long count = 0;
       for (const int *jp = list_.begin(i), *jend = list_.end(i); jp != jend; ++jp) {
         const int j = *jp;
@@ -112,6 +115,12 @@ void Simulation::evaluate_rates_with() {
         ax += cp * dx + cv * dvx;
         ay += cp * dy + cv * dvy;
         az += cp * dz + cv * dvz;
+        if constexpr (Shift) {
+          const double cs = m * inv_rho[j] * F;
+          sx += cs * dx;
+          sy += cs * dy;
+          sz += cs * dz;
+        }
       }
       pairs += static_cast<double>(count);
 
@@ -149,6 +158,12 @@ void Simulation::evaluate_rates_with() {
           }
           const Vec3 dv = vi - q.velocity;
           drho -= rhoi * G.dot(dv);
+          if constexpr (Shift) {
+            // G is the pressure push of the solid's missing neighbours: their share of the sum, with its sign.
+            sx -= G.x();
+            sy -= G.y();
+            sz -= G.z();
+          }
           Vec3 push = (2.0 * pi / rhoi) * G;
           if (k == near && near_d < r0) {
             // Bounded: a particle already inside the solid gets the full push, not an explosive one, and
@@ -187,12 +202,23 @@ void Simulation::evaluate_rates_with() {
       }
       if constexpr (Diffuse) drho += diff_scale * diff;
       p.drho[i] = drho;
+      if constexpr (Shift) {
+        // Bounded, as the repulsion is: a particle pressed into a sub-spacing gap moves a little per step.
+        const double norm = shift_scale * std::sqrt(sx * sx + sy * sy + sz * sz);
+        const double cut = std::abs(norm) > max_shift ? max_shift / std::abs(norm) : 1.0;
+        shift_x_[i] = shift_scale * cut * sx;
+        shift_y_[i] = shift_scale * cut * sy;
+        shift_z_[i] = shift_scale * cut * sz;
+      }
       p.ax[i] = ax + gx;
       p.ay[i] = ay + gy;
       p.az[i] = az + gz;
     }
   }
-  ranks_.gather_rates(list_.grid(), p);
+  {
+    std::array<std::vector<double>*, 7> fields{&p.drho, &p.ax, &p.ay, &p.az, &shift_x_, &shift_y_, &shift_z_};
+    ranks_.gather(list_.grid(), std::span(fields.data(), Shift ? 7 : 4));
+  }
   double counters[2] = {pairs, static_cast<double>(inside)};
   ranks_.sum(counters, 2);
   pairs_ += counters[0];

@@ -34,6 +34,14 @@ struct Numerics {
   double density_diffusion_delta = 0.0;
   // Skin of the neighbour lists / h (neighbour_list.hpp): a performance setting, the pairs in reach are the same.
   double neighbour_skin_over_h = 0.15;
+  // Particle shifting (after the delta+-SPH of Sun et al. 2017): each step moves a particle by
+  // -4 h U dt (sum_j V_j grad W_ij - g_p n), the solid's share g_p n of the half-space wall model included, down the
+  // gradient of the particle concentration, with U this speed [m/s] (the flow's largest). It keeps the particles
+  // regular, which otherwise only a background pressure does, whose force on a disordered arrangement also acts on
+  // the flow. The shift is not a flow: density and velocity stay the particle's. Sun et al.'s anti-clumping factor
+  // 1 + 0.2 (W_ij/W(dx))^4 is left out: the wall's share has none, and with it the first layer drew towards the wall
+  // (test ParticleShifting). 0: off.
+  double shifting_speed = 0.0;
 };
 
 struct GuardLimits {

@@ -37,6 +37,9 @@ Setup&& validated(Setup&& s) {
   positive(s.numerics.wall_beta_max, "wall_beta_max");
   if (!(s.numerics.neighbour_skin_over_h >= 0.0 && s.numerics.neighbour_skin_over_h <= 1.0))
     throw InputError(fmt::format("neighbour skin / h: expected 0 to 1, got {}", s.numerics.neighbour_skin_over_h));
+  if (!(s.numerics.shifting_speed >= 0.0) || !std::isfinite(s.numerics.shifting_speed))
+    throw InputError(fmt::format("particle shifting speed: expected 0 (off) or a positive speed in m/s, got {}",
+                                 s.numerics.shifting_speed));
   if (s.numerics.dt_factor > 1.0)
     throw InputError(fmt::format("time step factor: expected at most 1 (Eqs. 3.23-3.25 are limits), got {}",
                                  s.numerics.dt_factor));
@@ -86,6 +89,8 @@ Simulation::Simulation(Setup setup)
 
   pr_.assign(n, 0.0);
   inv_rho_.assign(n, 0.0);
+  if (s_.numerics.shifting_speed > 0.0)
+    for (auto* a : {&shift_x_, &shift_y_, &shift_z_}) a->assign(n, 0.0);
   start_from_state();
 }
 
@@ -135,6 +140,15 @@ void Simulation::step() {
     p.x[i] += dt * p.vx[i];
     p.y[i] += dt * p.vy[i];
     p.z[i] += dt * p.vz[i];
+  }
+  if (!shift_x_.empty()) {
+    // The shifts of the last evaluation, in the order of the particles it saw (a rebuild comes only after this).
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (long i = 0; i < n; ++i) {
+      p.x[i] += shift_x_[i];
+      p.y[i] += shift_y_[i];
+      p.z[i] += shift_z_[i];
+    }
   }
   t_ += dt;
   if (list_.wrap_and_check(p_, threads_)) list_.rebuild(p_, ranks_, threads_);

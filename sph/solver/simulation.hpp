@@ -27,6 +27,10 @@ using Vec3 = Eigen::Vector3d;
 // Walls per scene; the per-wall constants of the rate evaluation live on the stack.
 inline constexpr std::size_t kMaxWalls = 16;
 
+// The most a particle is shifted in one step (Numerics::shifting_speed), in dx: a regular flow's shift is a
+// thousandth of that; a particle squeezed into a sub-spacing clearance would otherwise jump.
+inline constexpr double kMaxShiftOverDx = 0.05;
+
 // Below this many particles per thread the fork/join of a step costs more than the work it shares (measured: 1,000
 // particles ran 9x slower on 2 busy cores than on one). With the neighbour lists, on 2 idle cores, C10 and C15 at
 // dx = 0.4 mm (3,591 and 6,784 particles) ran 1.6 and 1.7 times as fast on 2 threads as on one.
@@ -113,7 +117,7 @@ class Simulation {
   // A start from the particles' state: the predicted values of the first step equal it, the lists and rates are
   // built from it.
   void start_from_state();
-  template <class K, bool Diffuse>
+  template <class K, bool Diffuse, bool Shift>
   void evaluate_rates_with();
   void check_stability();
   void hold_volume();
@@ -137,6 +141,7 @@ class Simulation {
   static constexpr int kWallSums = 6;  // force (3), torque, its viscous and background parts
   std::vector<double> wall_scratch_;   // per-thread wall sums
   std::vector<double> pr_, inv_rho_;  // p/rho^2 and 1/rho of the current evaluation
+  std::vector<double> shift_x_, shift_y_, shift_z_;  // the next step's particle shifts [m]; empty when off
 };
 
 }  // namespace tsesim::sph
