@@ -9,12 +9,12 @@
 element_c15_spacings() { if [ "$MODE" = full ]; then echo "0.15 0.25 0.3 0.4"; else echo "0.15 0.25 0.4"; fi; }
 
 # The shipped library's run settings (README "Status"): the C15 plan with three points and no extras, written to
-# DIR/lib_NAME.json; further arguments change one setting (the sweeps).
+# DIR/lib_NAME.json; further arguments change one setting (the sweeps). One thread unless ELEMENT_THREADS says.
 element_c15_calibrate() {
   local dx=$1 dir=$2 name=$3 only=$4
   shift 4
   # shellcheck disable=SC2086 # $only is one flag or nothing
-  "$TSESIM" -q -j1 calibrate --machine nano16 --elements C15 --points 3 --extra-points 0 --dx-mm "$dx" --pbg-Pa 5000 \
+  "$TSESIM" -q -j"${ELEMENT_THREADS:-1}" calibrate --machine nano16 --elements C15 --points 3 --extra-points 0 --dx-mm "$dx" --pbg-Pa 5000 \
     --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25 --tol-abs-vstar 1e-3 $only "$@" \
     --cache "$dir/runs" --output "$dir/lib_$name.json" -o "$dir/cal_$name"
 }
@@ -249,7 +249,7 @@ section_element() {
 
 | benchmark of issue #9 | measured by | state |
 | --- | --- | --- |
-| Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | `tsesim calibrate` with the library's settings and `--dx-mm 0.15` on the shipped cache (README "Status") | measured: 134 min of runs on 1-2 threads, aim missed; the front's reference |
+| Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | section headline (`--only headline`, or `--full`): `tsesim -j2 calibrate` with the library's settings and `--dx-mm 0.15` in an empty cache, timed end to end | its verdict there (not part of the quick suite); the shipped cache's 0.15 mm runs are the front's reference |
 | Element sweeps of dx, c, time-step factor, cell length, averaging window | the two tables above | measured on C15 (dx at the library's settings, the rest at dx = 0.4 mm) |
 | DESIGN.md §7 ideas 1-4 (smallest periodic cell, c, time-step factor, steady-state detection and window) | the sweep table above | on and off, or two settings each, on C15; the time step is a fixed factor on the limits, not adaptive |
 | DESIGN.md §7 idea 5 (warm start from a converged field) | the sweep table above (`--warm-start`) | on and off on C15; off by default, as it saves no steps there (README "Benchmarks") |

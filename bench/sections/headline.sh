@@ -1,0 +1,47 @@
+# The headline of issue #9 (sourced by bench/run_benchmarks): the C15 characteristic at the thesis' dx = 0.15 mm,
+# end to end on 2 threads in an empty cache, against the aim of 30 minutes on 2 cores. It runs only when named
+# (--only headline) or with --full, since it takes longer than the whole quick suite. The coefficients are compared
+# with the 0.15 mm runs of the shipped cache (made with earlier binaries, the same inputs).
+
+HEADLINE_AIM_S=1800
+
+section_headline() {
+  local dir="$OUT/headline" csv="$OUT/headline.csv" t0 wall line ref errors verdict
+  rm -rf "$dir"
+  mkdir -p "$dir/runs" "$dir/shipped/runs"
+  cp -f "$REPO"/configs/library/runs/nano16/C15_*.json "$dir/shipped/runs/"
+  bench_note "headline: C15 at dx = 0.15 mm from an empty cache on 2 threads (about 40 min idle)"
+  t0=$(now_s)
+  if ! ELEMENT_THREADS=2 element_c15_calibrate 0.15 "$dir" new "" >"$dir/calibrate.log" 2>&1; then
+    record_failure "headline: calibrate failed: $(grep -m3 error "$dir/calibrate.log" | tr '\n' ' ')"
+    return 0
+  fi
+  wall=$(elapsed_s "$t0")
+  line=$(element_c15_line "$dir/lib_new.json")
+  if ! element_c15_calibrate 0.15 "$dir/shipped" ref --cached-only >"$dir/shipped/calibrate.log" 2>&1; then
+    record_failure "headline: the shipped 0.15 mm runs did not refit: $(grep -m3 error "$dir/shipped/calibrate.log" | tr '\n' ' ')"
+    return 0
+  fi
+  ref=$(element_c15_line "$dir/shipped/lib_ref.json")
+  printf 'run,points,A1,A2,B1,B2,revolutions,wall_s,particle_steps\nshipped cache,%s\nthis run,%s\n' "$ref" "$line" |
+    write_atomic "$csv"
+  errors=$(element_errors "$ref" "$line")
+  verdict="met"
+  if awk -v w="$wall" -v a="$HEADLINE_AIM_S" 'BEGIN { exit !(w > a) }'; then
+    verdict="missed by $(awk -v w="$wall" -v a="$HEADLINE_AIM_S" 'BEGIN { printf "%.2f", w / a }') times"
+  fi
+  cat <<EOF
+## Headline: C15 at the thesis' dx = 0.15 mm
+
+\`bench/run_benchmarks --only headline\`: \`tsesim -j2 calibrate --machine nano16 --elements C15 --points 3
+--extra-points 0 --dx-mm 0.15\` with the library's settings in an empty cache, timed end to end (scene, packing,
+three runs, fits, library and plots): **$(printf '%.0f' "$wall") s, aim $HEADLINE_AIM_S s: $verdict.** Particle-steps
+per second of the whole command: $(awk -F, -v w="$wall" '{ printf "%.3g", $8 / w }' <<<"$line"). Against the shipped
+cache's 0.15 mm runs (earlier binaries, the same inputs) A1, A2, B1, B2 differ by $(cut -d, -f1-4 <<<"$errors" | sed 's/,/ %, /g') %.
+
+| run | points | A1 | A2 | B1 | B2 | revolutions | wall time of the runs [s] | particle-steps |
+| --- | --- | --- | --- | --- | --- | --- | --- | --- |
+EOF
+  awk -F, 'NR > 1 { printf "| %s | %s | %.4g | %.4g | %.4g | %.4g | %.3g | %.0f | %.3g |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9 }' "$csv"
+  echo
+}
