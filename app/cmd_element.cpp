@@ -120,6 +120,7 @@ class ElementCommand : public Command {
     sub.add_option("--density-diffusion", o_.density_diffusion_delta, "Density diffusion delta of delta-SPH (Molteni & Colagrossi 2009; 0: plain continuity, as the thesis)")
         ->check(CLI::Range(0.0, 1.0));
     sub.add_option("--shifting", o_.shifting_over_tip_speed, kShiftingHelp)->check(CLI::Range(0.0, 10.0));
+    sub.add_flag("--tensile-control", o_.tensile_instability_control, kTensileControlHelp);
     sub.add_option("--max-rev", c_.max_revolutions, "Revolutions at most (characteristic run)")->check(CLI::PositiveNumber);
     sub.add_option("--min-rev", c_.min_revolutions, "Revolutions at least before stopping on convergence")
         ->check(CLI::NonNegativeNumber);

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
+#include "app/element_numerics_options.hpp"
 #include "sph/scene/validation.hpp"
 
 namespace tsesim::app {
@@ -31,6 +32,10 @@ class ValidateCommand : public Command {
         ->check(CLI::Range(0.0, 1.0));
     sub.add_option("--sound-speed-m-s", opt_.sound_speed, "Artificial speed of sound c [m/s]")
         ->check(CLI::PositiveNumber);
+    sub.add_option("--shifting-speed-m-s", opt_.shifting_speed,
+                   "Particle shifting (delta+-SPH, Sun et al. 2017) at this speed [m/s] (the flows' 1 cm/s; 0: none)")
+        ->check(CLI::NonNegativeNumber);
+    sub.add_flag("--tensile-control", opt_.tensile_instability_control, kTensileControlHelp);
     sub.add_option("--dt-factor", opt_.dt_factor, "Time step as a fraction of the smallest limit of Eqs. 3.23-3.25 [-]")
         ->check(CLI::Range(1e-3, 1.0));
     auto* packed = sub.add_flag("--packed-lattice-start", opt_.packed_lattice_start,

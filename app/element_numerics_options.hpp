@@ -12,6 +12,9 @@ namespace tsesim::app {
 
 inline constexpr const char* kShiftingHelp =
     "Particle shifting (delta+-SPH, Sun et al. 2017) at this multiple of the tip speed pi D n; 0: none";
+inline constexpr const char* kTensileControlHelp =
+    "Tensile instability control (delta+-SPH, Sun et al. 2017): the difference form of the pressure gradient where "
+    "the pressure is negative, so that a run can go without background pressure";
 
 // `cell_length_mm` stays in mm (0: the element's shortest period) and the command turns it into the scene's
 // metres; what it means for a mixing run is the command's to say, in `cell_help`.

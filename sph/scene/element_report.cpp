@@ -59,11 +59,13 @@ nlohmann::json element_run_inputs(const std::string& element, const ElementScene
   if (o.hold_free_volume) inputs["hold_free_volume"] = true;
   if (o.density_diffusion_delta > 0.0) inputs["density_diffusion_delta"] = o.density_diffusion_delta;
   if (o.shifting_over_tip_speed > 0.0) inputs["shifting_over_tip_speed"] = o.shifting_over_tip_speed;
+  if (o.tensile_instability_control) inputs["tensile_instability_control"] = true;
   inputs["control"] = element_run_control_json(c);
   return inputs;
 }
 
-std::vector<std::string> element_run_warnings(const ElementRunResult& r, double speed_rps, double background_pressure) {
+std::vector<std::string> element_run_warnings(const ElementRunResult& r, double speed_rps, double background_pressure,
+                                              bool tensile_control) {
   std::vector<std::string> w;
   if (r.v.average.periods == 0 || r.p.average.periods == 0)
     w.push_back(fmt::format("no whole averaging period ({:.3g} rev) after the start-up in {:.3g} rev: V* and P* have "
@@ -73,9 +75,17 @@ std::vector<std::string> element_run_warnings(const ElementRunResult& r, double 
     w.push_back(fmt::format("max |rho/rho0 - 1| = {:.3g} after the start-up, past the {:g} of weak compressibility: V* "
                             "and P* are those of a compressible flow; raise the speed of sound (--sound-speed-m-s)",
                             r.max_density_deviation, kWeakCompressibilityLimit));
-  if (background_pressure <= 0.0)
+  if (r.viscous_stress_scale > 0.0 &&
+      background_pressure > kBackgroundPressureOverViscousStress * r.viscous_stress_scale)
+    w.push_back(fmt::format(
+        "p_bg = {:.4g} Pa is {:.0f} times the viscous stress scale eta pi D n / H = {:.3g} Pa: its force on the sheared "
+        "particles acts on the flow (exact flows at 8 across are off by 50-90 % at 420 times, README); without p_bg: "
+        "--pbg-Pa 0 --tensile-control --shifting 1",
+        background_pressure, background_pressure / r.viscous_stress_scale, r.viscous_stress_scale));
+  if (background_pressure <= 0.0 && !tensile_control)
     w.push_back("no background pressure: wherever rho < rho0 the pressure is negative and SPH's tensile instability "
-                "clumps the particles; V* and P* depend on c and lie well below those of a run with p_bg (--pbg-Pa)");
+                "clumps the particles; V* and P* depend on c and lie well below those of a run with p_bg (--pbg-Pa) "
+                "or with --tensile-control");
   return w;
 }
 
@@ -120,7 +130,9 @@ nlohmann::json element_run_summary(const std::string& element, const ElementScen
                               {"S_series", r.mixing.S[k]}};
     summary["mixing"] = mix;
   }
-  if (const auto w = element_run_warnings(r, o.speed_rps, scene.setup.fluid.background_pressure); !w.empty())
+  if (const auto w = element_run_warnings(r, o.speed_rps, scene.setup.fluid.background_pressure,
+                                              scene.setup.numerics.tensile_instability_control);
+      !w.empty())
     summary["warnings"] = w;
   return summary;
 }

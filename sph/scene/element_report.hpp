@@ -23,8 +23,15 @@ inline constexpr double kWeakCompressibilityLimit = 0.1;
 // What a finished run's numbers should not be taken for without a second look, one sentence each: no whole
 // averaging period (V* and P* have no value), a density deviation past kWeakCompressibilityLimit, no background
 // pressure (the element stability map, bench/sections/element_stability.sh: with p_bg = 0 on C15 V* and P* move by
-// 10 % with c alone, and lie up to 27 % below those of 1400 Pa and 44 % below 5000 Pa).
-std::vector<std::string> element_run_warnings(const ElementRunResult& r, double speed_rps, double background_pressure);
+// 10 % with c alone, and lie up to 27 % below those of 1400 Pa and 44 % below 5000 Pa), unless the run controls the
+// tensile instability otherwise (Numerics::tensile_instability_control); and a background pressure far above the
+// viscous stress scale (ElementRunResult::viscous_stress_scale), whose force on the sheared particle arrangement acts
+// on the flow: the exact Taylor-Couette torque and annulus throughput at 8 across are 52 % and 92 % off at 420 times
+// their wall stress, 1 % at 4 times (README, "How P* is measured").
+std::vector<std::string> element_run_warnings(const ElementRunResult& r, double speed_rps, double background_pressure,
+                                              bool tensile_control);
+// The ratio p_bg / viscous_stress_scale above which a run warns.
+inline constexpr double kBackgroundPressureOverViscousStress = 10.0;
 
 // With element_run_warnings as `warnings` when there are any.
 nlohmann::json element_run_summary(const std::string& element, const ElementScene& scene, const Simulation& sim,

@@ -143,6 +143,8 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   r.start_time = run.t_start;
   r.dp_star = diag::pressure_star(diag::pressure_rise(scene.cell_length, o.density, o.fz), scales);
   r.clock = clock;
+  r.viscous_stress_scale =
+      o.viscosity * std::numbers::pi * m.barrel_bore * o.speed_rps / g.derived().channel_depth;
 
   Progress progress(fmt::format("element {}", g.element().name), c.mixing ? c.tracer_start_revolutions + c.mixing_revolutions
                                                                           : c.max_revolutions,

@@ -96,6 +96,9 @@ struct ElementRunResult {
   std::optional<WarmStart> warm_start;
   double start_time = 0.0;   // [s] the simulation's time at the run's start (a warm start's: its source's end)
   RunClock clock{};
+  // η π D n / H [Pa]: the shear stress of the drag flow in the channel of depth H, the scale the background pressure
+  // has to stay near (element_run_warnings).
+  double viscous_stress_scale = 0.0;
   double max_density_deviation = 0.0;  // max |ρ/ρ0 − 1| over the samples after the start-up of V*
   MixingResult mixing;
 };

@@ -46,6 +46,7 @@ struct ElementRunOptions {
   double density_diffusion_delta = 0.0;
   // Particle shifting (Numerics::shifting_speed) at this multiple of the screws' tip speed π D n; 0: none.
   double shifting_over_tip_speed = 0.0;
+  bool tensile_instability_control = false;  // Numerics::tensile_instability_control
   // The guard's limit on max |ρ/ρ0 − 1| over all particles (GuardLimits). Not a run input: a run that finishes is the
   // same whatever its guard.
   double max_density_deviation = GuardLimits{}.max_density_deviation;

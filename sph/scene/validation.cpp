@@ -39,6 +39,8 @@ Setup base_setup(const ValidationOptions& opt) {
   s.numerics.wall_beta_max = opt.wall_beta_max;
   s.numerics.repulsion_r0_over_dx = opt.repulsion_r0_over_dx;
   s.numerics.density_diffusion_delta = opt.density_diffusion_delta;
+  s.numerics.shifting_speed = opt.shifting_speed;
+  s.numerics.tensile_instability_control = opt.tensile_instability_control;
   s.numerics.dt_factor = opt.dt_factor;
   return s;
 }

@@ -16,6 +16,8 @@ struct ValidationOptions {
   double wall_beta_max = 5.0;     // Numerics::wall_beta_max
   double repulsion_r0_over_dx = Numerics{}.repulsion_r0_over_dx;
   double density_diffusion_delta = 0.0;  // Numerics::density_diffusion_delta
+  double shifting_speed = 0.0;           // Numerics::shifting_speed [m/s]
+  bool tensile_instability_control = false;  // Numerics::tensile_instability_control
   // Knobs of the runtime-against-error benchmarks (bench/run_benchmarks); the defaults are the validated set-up.
   double sound_speed = 1.0;       // [m/s]; 1 m/s keeps Mach at 0.01 for the 1 cm/s reference velocity
   double dt_factor = 1.0;         // Numerics::dt_factor: fraction of the smallest step limit, at most 1

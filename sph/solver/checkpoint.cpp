@@ -82,9 +82,10 @@ void Simulation::save_checkpoint(const std::filesystem::path& path) const {
     put(out, wall_force_[w].z());
     put(out, wall_torque_[w]);
   }
-  // A shifting run's trailer: files of runs without shifting stay as they were.
-  if (!shift_x_.empty()) {
+  // The trailer of a run with the delta+-SPH options: the files of runs without them stay as they were.
+  if (!shift_x_.empty() || s_.numerics.tensile_instability_control) {
     put(out, s_.numerics.shifting_speed);
+    put(out, s_.numerics.tensile_instability_control ? 1.0 : 0.0);
     for (const auto* a : {&shift_x_, &shift_y_, &shift_z_}) put_array(out, *a);
   }
   write_file_atomic(path, out);
@@ -131,10 +132,14 @@ void Simulation::load_checkpoint(const std::filesystem::path& path) {
     wall_force_[w] = Vec3(fx, fy, fz);
     wall_torque_[w] = r.get<double>();
   }
-  const double shifting = r.at_end() ? 0.0 : r.get<double>();
-  if (shifting != s_.numerics.shifting_speed)
-    throw InputError(fmt::format("checkpoint {}: written with a particle shifting speed of {} m/s, this run has {}",
-                                 path.string(), shifting, s_.numerics.shifting_speed));
+  const bool plain = r.at_end();
+  const double shifting = plain ? 0.0 : r.get<double>();
+  const bool tensile_control = plain ? false : r.get<double>() != 0.0;
+  if (shifting != s_.numerics.shifting_speed || tensile_control != s_.numerics.tensile_instability_control)
+    throw InputError(fmt::format("checkpoint {}: written with a particle shifting speed of {} m/s and tensile "
+                                 "instability control {}, this run has {} m/s and {}",
+                                 path.string(), shifting, tensile_control ? "on" : "off", s_.numerics.shifting_speed,
+                                 s_.numerics.tensile_instability_control ? "on" : "off"));
   for (auto* a : {&shift_x_, &shift_y_, &shift_z_})
     if (!a->empty()) r.get_array(*a);
 }

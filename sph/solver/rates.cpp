@@ -59,6 +59,7 @@ void Simulation::evaluate_rates_with() {
   const std::size_t nwall = s_.walls.size();
   const double r0 = nm.repulsion_r0_over_dx * nm.dx;
   const double p_bg = fl.background_pressure;
+  const bool tensile_control = nm.tensile_instability_control;
   const double rep_scale = fl.sound_speed * fl.sound_speed / h;
   const double t = t_;
   const double shift_scale = -4.0 * h_ * s_.numerics.shifting_speed * dt_, max_shift = kMaxShiftOverDx * nm.dx;
@@ -83,6 +84,11 @@ void Simulation::evaluate_rates_with() {
       const double rhoi = p.rhot[i], pi = p.p[i], inv_rhoi = inv_rho[i];
       const double pri = pr[i];
       const double ri = pri < 0.0 ? eps_neg * -pri : 0.0;
+      // Tensile instability control (Sun et al. 2017): under tension the pressure gradient takes the difference
+      // form, which cannot pull particles together; its ghost across a wall has the particle's own pressure, so
+      // the wall pushes nothing (the repulsion still keeps the particle out).
+      const bool difference = tensile_control && pi < 0.0;
+      const double p_wall = difference ? 0.0 : pi;
       double drho = 0, diff = 0, ax = 0, ay = 0, az = 0, sx = 0, sy = 0, sz = 0;
       long count = 0;
       for (const int *jp = list_.begin(i), *jend = list_.end(i); jp != jend; ++jp) {
@@ -110,7 +116,8 @@ void Simulation::evaluate_rates_with() {
         const double fab = wq * inv_w_dx;
         double fn = fab;
         for (int e = 1; e < ap_n; ++e) fn *= fab;
-        const double cp = -m * (pri + prj + R * fn) * F;
+        const double cp =
+            -m * (difference ? (p.p[j] - pi) * inv_rhoi * inv_rho[j] : pri + prj + R * fn) * F;
         const double cv = m_eta2 * inv_rhoi * inv_rho[j] * F;
         ax += cp * dx + cv * dvx;
         ay += cp * dy + cv * dvy;
@@ -164,7 +171,7 @@ void Simulation::evaluate_rates_with() {
             sy -= G.y();
             sz -= G.z();
           }
-          Vec3 push = (2.0 * pi / rhoi) * G;
+          Vec3 push = (2.0 * p_wall / rhoi) * G;
           if (k == near && near_d < r0) {
             // Bounded: a particle already inside the solid gets the full push, not an explosive one, and
             // the stability guard reports it.

@@ -42,6 +42,10 @@ struct Numerics {
   // 1 + 0.2 (W_ij/W(dx))^4 is left out: the wall's share has none, and with it the first layer drew towards the wall
   // (test ParticleShifting). 0: off.
   double shifting_speed = 0.0;
+  // Tensile instability control of the delta+-SPH (Sun et al. 2017): a particle under negative pressure takes the
+  // difference form of the pressure gradient, sum_j (p_j - p_i)/(rho_i rho_j) grad W_ij, which never draws particles
+  // into clumps, instead of the sum form. It lets a run go without the background pressure that otherwise does this.
+  bool tensile_instability_control = false;
 };
 
 struct GuardLimits {

@@ -135,17 +135,32 @@ TEST(ElementRun, HoldingTheFreeVolumeGivesTheParticlesItsMassAndKeepsIt) {
   EXPECT_THROW(make_element_scene(g, o), InputError);
 }
 
+// C15's scale: 0.1 Pa s × π × 16.3 mm × 2.5/s over a channel of about 2 mm is 6.4 Pa, so the library's 5000 Pa is
+// 780 times it and the thesis' 1400 Pa 220 times.
+TEST(ElementRun, ABackgroundPressureFarAboveTheViscousStressScaleIsNamed) {
+  ElementRunResult r;
+  r.v.average.periods = r.p.average.periods = 5;
+  r.viscous_stress_scale = 6.4;
+  const auto w = element_run_warnings(r, 2.5, 5000.0, false);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("781 times the viscous stress scale"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("--pbg-Pa 0 --tensile-control"), std::string::npos) << w[0];
+  EXPECT_TRUE(element_run_warnings(r, 2.5, 60.0, false).empty());
+}
+
 TEST(ElementRun, AFinishedRunWarnsWithoutAnAveragedValuePastWeakCompressibilityAndWithoutBackgroundPressure) {
   ElementRunResult r;
   r.v.average.periods = r.p.average.periods = 5;
   r.max_density_deviation = kWeakCompressibilityLimit;  // at the limit: still weakly compressible
-  EXPECT_TRUE(element_run_warnings(r, 2.5, 1400.0).empty());
-  const auto no_pbg = element_run_warnings(r, 2.5, 0.0);
+  EXPECT_TRUE(element_run_warnings(r, 2.5, 1400.0, false).empty());
+  // Without p_bg only the tensile instability control keeps the particles from clumping.
+  EXPECT_TRUE(element_run_warnings(r, 2.5, 0.0, true).empty());
+  const auto no_pbg = element_run_warnings(r, 2.5, 0.0, false);
   ASSERT_EQ(no_pbg.size(), 1u);
   EXPECT_NE(no_pbg[0].find("no background pressure"), std::string::npos) << no_pbg[0];
   r.p.average.periods = 0;
   r.max_density_deviation = 0.15;
-  const auto w = element_run_warnings(r, 2.5, 1400.0);
+  const auto w = element_run_warnings(r, 2.5, 1400.0, false);
   ASSERT_EQ(w.size(), 2u);
   EXPECT_NE(w[0].find("no whole averaging period"), std::string::npos) << w[0];
   EXPECT_NE(w[0].find("--max-rev"), std::string::npos) << w[0];

@@ -43,9 +43,11 @@ TEST(ValidationOptions, ElementStartGivesTheTaylorCouetteTorqueToFirstOrder) {
   EXPECT_LT(torque.rel_error, 0.08) << torque.measured << " against " << torque.exact;
 }
 
-// The element library's settings (p_bg 5000 Pa against ρc² = 4e5 Pa, the held volume, δ-SPH at 0.1) on the same
-// start. Measured 5.6 % low at 8 across and 2.0 % at 16 (README, "Where the element runs stand").
-TEST(ValidationOptions, LibrarySettingsGiveTheTaylorCouetteTorqueToFirstOrder) {
+// The element library's numerics (the held volume, δ-SPH at 0.1, p_bg/(ρc²) = 0.0125) on the same start, at c = 1
+// m/s: p_bg = 12.5 Pa, 4 times the inner wall's stress of 3.3 Pa. Measured 5.6 % low at 8 across and 2.0 % at 16.
+// What this does not show: at the element runs' c = 20 m/s the same ratio is 5000 Pa, 1500 times the wall stress,
+// and the torque comes out 171 % high (the next test's scheme does without p_bg).
+TEST(ValidationOptions, LibrarySettingsAtAViscousScaleBackgroundPressureGiveTheTaylorCouetteTorque) {
   ValidationOptions opt;
   opt.resolution = 8;
   opt.dt_factor = 0.25;
@@ -55,6 +57,27 @@ TEST(ValidationOptions, LibrarySettingsGiveTheTaylorCouetteTorqueToFirstOrder) {
   opt.density_diffusion_delta = 0.1;
   const auto torque = run_validation("taylor_couette", opt).at(0);
   EXPECT_LT(torque.rel_error, 0.08) << torque.measured << " against " << torque.exact;
+}
+
+// Without a background pressure, with the tensile instability control and particle shifting at the flows' 1 cm/s,
+// at c = 5 m/s (the CFL step a quarter of c = 20's cost): measured 3.9 % high and 3.3 % low. With p_bg = 1400 Pa
+// instead (0.056 ρc², 420 times the wall stress, what the element runs have) the throughput is 90 % high.
+TEST(ValidationOptions, WithoutBackgroundPressureTensileControlAndShiftingGiveTheExactAnnulusFlows) {
+  ValidationOptions opt;
+  opt.resolution = 8;
+  opt.dt_factor = 0.25;
+  opt.sound_speed = 5.0;
+  opt.packed_lattice_start = true;
+  opt.background_pressure_over_rho_c2 = 0.0;
+  opt.hold_volume = true;
+  opt.density_diffusion_delta = 0.1;
+  opt.repulsion_r0_over_dx = 0.125;
+  opt.tensile_instability_control = true;
+  opt.shifting_speed = 0.01;
+  for (const char* c : {"annulus", "taylor_couette"}) {
+    const auto r = run_validation(c, opt).at(0);
+    EXPECT_LT(r.rel_error, 0.06) << c << ": " << r.measured << " against " << r.exact;
+  }
 }
 
 TEST(ValidationOptions, CommandRejectsATimeStepBeyondTheLimits) {
