@@ -135,15 +135,15 @@ TEST(ElementRun, HoldingTheFreeVolumeGivesTheParticlesItsMassAndKeepsIt) {
   EXPECT_THROW(make_element_scene(g, o), InputError);
 }
 
-// C15's scale: 0.1 Pa s × π × 16.3 mm × 2.5/s over a channel of about 2 mm is 6.4 Pa, so the library's 5000 Pa is
-// 780 times it and the thesis' 1400 Pa 220 times.
+// C15's scale: 0.1 Pa s × π × 16.31 mm × 2.5/s over its 1.309 mm channel is 9.79 Pa, so the library's 5000 Pa is
+// 511 times it and the thesis' 1400 Pa 143 times.
 TEST(ElementRun, ABackgroundPressureFarAboveTheViscousStressScaleIsNamed) {
   ElementRunResult r;
   r.v.average.periods = r.p.average.periods = 5;
-  r.viscous_stress_scale = 6.4;
+  r.viscous_stress_scale = 9.79;
   const auto w = element_run_warnings(r, 2.5, 5000.0, false);
   ASSERT_EQ(w.size(), 1u);
-  EXPECT_NE(w[0].find("781 times the viscous stress scale"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("511 times the viscous stress scale"), std::string::npos) << w[0];
   EXPECT_NE(w[0].find("--pbg-Pa 0 --tensile-control"), std::string::npos) << w[0];
   EXPECT_TRUE(element_run_warnings(r, 2.5, 60.0, false).empty());
 }
