@@ -47,14 +47,20 @@ TEST(ValidationOptions, ElementStartGivesTheTaylorCouetteTorqueToFirstOrder) {
 // m/s: p_bg = 12.5 Pa, 4 times the inner wall's stress of 3.3 Pa. Measured 5.6 % low at 8 across and 2.0 % at 16.
 // What this does not show: at the element runs' c = 20 m/s the same ratio is 5000 Pa, 1500 times the wall stress,
 // and the torque comes out 171 % high (the next test's scheme does without p_bg).
-TEST(ValidationOptions, LibrarySettingsAtAViscousScaleBackgroundPressureGiveTheTaylorCouetteTorque) {
+// The element runs' start, held volume and δ-SPH at 8 across; p_bg is each test's own.
+ValidationOptions element_numerics() {
   ValidationOptions opt;
   opt.resolution = 8;
   opt.dt_factor = 0.25;
   opt.packed_lattice_start = true;
-  opt.background_pressure_over_rho_c2 = 0.0125;
   opt.hold_volume = true;
   opt.density_diffusion_delta = 0.1;
+  return opt;
+}
+
+TEST(ValidationOptions, LibrarySettingsAtAViscousScaleBackgroundPressureGiveTheTaylorCouetteTorque) {
+  ValidationOptions opt = element_numerics();
+  opt.background_pressure_over_rho_c2 = 0.0125;
   const auto torque = run_validation("taylor_couette", opt).at(0);
   EXPECT_LT(torque.rel_error, 0.08) << torque.measured << " against " << torque.exact;
 }
@@ -63,14 +69,9 @@ TEST(ValidationOptions, LibrarySettingsAtAViscousScaleBackgroundPressureGiveTheT
 // at c = 5 m/s (the CFL step a quarter of c = 20's cost): measured 3.9 % high and 3.3 % low. With p_bg = 1400 Pa
 // instead (0.056 ρc², 420 times the wall stress, what the element runs have) the throughput is 90 % high.
 TEST(ValidationOptions, WithoutBackgroundPressureTensileControlAndShiftingGiveTheExactAnnulusFlows) {
-  ValidationOptions opt;
-  opt.resolution = 8;
-  opt.dt_factor = 0.25;
+  ValidationOptions opt = element_numerics();
   opt.sound_speed = 5.0;
-  opt.packed_lattice_start = true;
   opt.background_pressure_over_rho_c2 = 0.0;
-  opt.hold_volume = true;
-  opt.density_diffusion_delta = 0.1;
   opt.repulsion_r0_over_dx = 0.125;
   opt.tensile_instability_control = true;
   opt.shifting_speed = 0.01;
