@@ -4,7 +4,8 @@
 # velocity), a force far past back-flow at c = 1 m/s (the guard's Mach limit: v -> 2.25 m/s > 0.5 c), a
 # time step beyond the limits (refused at input), and two runs that end off the exact answer and say why: back-flow
 # in a gap of 2 dx (unresolved) and a drag flow with p_bg = 1000 Pa that has not settled after one viscous time.
-# And the element map's (sections/element_stability.sh) on C15 at dx = 0.6 mm: forward flow at f_z = 0 (stable),
+# And the element map's (sections/element_stability.sh) on C15 at dx = 0.6 mm: forward flow at f_z = 0 with the
+# library's p_bg of 5000 Pa (completes, warned: 511 times the viscous stress scale, README "How P* is measured"),
 # f_z = 1000 m/s2 at c = 5 m/s (completes past weak compressibility, with the warning that says so), and a fixed
 # time step beyond the limits (refused).
 # Usage: bench/check_stability_classes.sh BUILD_DIR
@@ -40,7 +41,7 @@ expect guard stability_cell 8 1 0 300 1
 expect refused stability_cell 8 1 0 3 1.5
 expect warned stability_cell 2 1 0 3 1
 expect warned stability_cell 8 1 1000 0 1
-expect stable element_stability_cell 0.6 20 5000 0 1
+expect warned element_stability_cell 0.6 20 5000 0 1
 expect warned element_stability_cell 0.6 5 0 1000 1
 expect refused element_stability_cell refuse "--dx-mm 0.6 --dt-s 1e-3"
 exit $status
