@@ -3,8 +3,11 @@
 // it must make the arrangement more regular: the spread of the kernel-sum density Σ_j m W_ij, zero on the perfect
 // lattice, has to fall. Next to a wall the solid's share of the sum must keep the first layer where a lattice has
 // it, half a spacing off the wall: without that share shifting would press the particles into the wall.
+// The other δ+-SPH option, the tensile instability control, takes the difference form of the pressure gradient
+// under tension: a uniform negative pressure then exerts no force at all, however disordered the particles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -130,6 +133,28 @@ TEST(ParticleShifting, ACheckpointCarriesTheShiftsSoTheRunResumesBitForBit) {
   Simulation plain(at_rest(false, 0.0));
   EXPECT_THROW(plain.load_checkpoint(path), InputError);
   std::filesystem::remove(path);
+}
+
+double max_speed(const Simulation& sim) {
+  const auto& p = sim.particles();
+  double v = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    v = std::max(v, std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]));
+  return v;
+}
+
+TEST(TensileControl, AUniformTensionMovesNothingWhereTheSumFormPullsTheParticles) {
+  const auto stretched = [](bool control) {
+    sph::Setup s = at_rest(false, 0.0);
+    s.numerics.tensile_instability_control = control;
+    s.particles.rho.assign(s.particles.size(), 0.99 * kRho);  // p = B (0.99^7 - 1) = -970 Pa everywhere
+    return s;
+  };
+  Simulation sum(stretched(false)), difference(stretched(true));
+  run_steps(sum, 10);
+  run_steps(difference, 10);
+  EXPECT_GT(max_speed(sum), 1e-4);  // the jittered sum form is not zero-order consistent
+  EXPECT_EQ(max_speed(difference), 0.0);
 }
 
 TEST(ParticleShifting, ANegativeSpeedIsRefused) {
