@@ -116,7 +116,8 @@ class CalibrateCommand : public Command {
                    "has not converged)")
         ->check(CLI::NonNegativeNumber);
     sub.add_flag("--quick", quick_, "Coarse and loose, for trying things: the NANO16 library's numerics (dx 0.4 mm, "
-                                    "p_bg 5000 Pa, free volume held, delta-SPH 0.1, guard 0.25, tol-abs-vstar 1e-3), tol 0.1, "
+                                    "p_bg 0 with tensile control and shifting 1, free volume held, delta-SPH 0.1, guard 0.25, "
+                                    "tol-abs-vstar 1e-3), tol 0.1, "
                                     "0.5 rev, 3 points, 1 mixing rev; writes under out/, never the shipped library");
     sub.add_flag("--cached-only", cached_only_,
                  "Fit and write from the run cache alone: an element whose plan needs a run that is not cached fails "
@@ -315,14 +316,16 @@ class CalibrateCommand : public Command {
     return f == calib::Failure::unstable ? kExitUnstable : f == calib::Failure::input ? kExitInputError : 1;
   }
 
-  // --quick is the cheapest point of the C15 front of `bench/run_benchmarks --only element` that every NANO16
-  // element has run with: the library's numerics at dx = 0.4 mm (22 % from the thesis' dx = 0.15 mm at 1.35e8
-  // particle-steps, where dx = 0.3 mm with the thesis' p_bg and plain continuity was 34 % at 4.8e8), loose and short.
+  // --quick is the NANO16 library's numerics (p_bg 0 with tensile control and shifting, which the exact flows hold
+  // under, README "How P* is measured") at its dx = 0.4 mm, loose and short: the cheapest spacing that every NANO16
+  // element has run with. README "Benchmarks" gives what it costs against the library's runs and a finer dx.
   void apply_quick() {
     if (!quick_) return;
     const auto unset = [this](const char* name) { return sub_->get_option(name)->count() == 0; };
     if (unset("--dx-mm")) dx_mm_ = 0.4;
-    if (unset("--pbg-Pa")) pbg_ = 5000.0;
+    if (unset("--pbg-Pa")) pbg_ = 0.0;
+    if (unset("--shifting")) shifting_ = 1.0;
+    tensile_control_ = true;
     hold_free_volume_ = true;
     if (unset("--density-diffusion")) diffusion_ = 0.1;
     if (unset("--max-density-deviation")) max_density_deviation_ = 0.25;

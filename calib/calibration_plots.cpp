@@ -25,7 +25,7 @@ double pressure_of(const Characteristic& c, double v) {
   return c.neutral ? -c.A0.value * v : c.A2.value * (1.0 - v / c.A1.value);
 }
 double power_of(const Characteristic& c, double v) {
-  return c.neutral ? c.B0.value : c.B2.value * (1.0 - v / c.B1.value);
+  return c.power_constant ? c.B0.value : c.B2.value * (1.0 - v / c.B1.value);
 }
 
 // One block per element (gnuplot `index`), blocks apart by two blank lines.

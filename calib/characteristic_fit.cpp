@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "calib/linear_fit.hpp"
+#include "calib/significance.hpp"
 #include "common/errors.hpp"
 
 namespace tsesim::calib {
@@ -91,6 +92,15 @@ Characteristic fit_characteristic(std::span<const OperatingPoint> points, bool n
   Characteristic c;
   c.neutral = neutral;
   c.points = n;
+  // A constant power: the (error-weighted) mean of P*, whose V* errors do not matter.
+  const auto constant_power = [&] {
+    const auto power = fit_constant(p, sp);
+    c.power_constant = true;
+    c.B0 = {power.value, std::sqrt(power.var_value)};
+    c.B1 = c.B2 = {};
+    c.power_error_dof = error_dof(power.scatter_dof, points, false, p_errors);
+    c.r2_power = std::numeric_limits<double>::quiet_NaN();
+  };
   if (neutral) {
     const auto pressure = effective_variance_fit(
         sdp, sv, [&](const std::vector<double>& s) { return fit_through_origin(v, dp, s); },
@@ -98,10 +108,8 @@ Characteristic fit_characteristic(std::span<const OperatingPoint> points, bool n
     c.A0 = {-pressure.slope, std::sqrt(pressure.var_slope)};
     c.r2_pressure = pressure.r2;
     c.pressure_error_dof = error_dof(pressure.scatter_dof, points, v_errors, false);
-    const auto power = fit_constant(p, sp);
-    c.B0 = {power.value, std::sqrt(power.var_value)};
-    c.power_error_dof = error_dof(power.scatter_dof, points, false, p_errors);
-    c.r2_power = std::numeric_limits<double>::quiet_NaN();
+    c.power_slope_t = c.power_slope_threshold = std::numeric_limits<double>::quiet_NaN();
+    constant_power();
     return c;
   }
   auto line_slope = [](const LineFit& f) { return f.slope; };
@@ -115,6 +123,11 @@ Characteristic fit_characteristic(std::span<const OperatingPoint> points, bool n
   intercepts(power, c.B1, c.B2);
   c.r2_power = power.r2;
   c.power_error_dof = error_dof(power.scatter_dof, points, v_errors && p_errors, p_errors);
+  const double sb = std::sqrt(power.var_slope);
+  c.power_slope_t = power.slope == 0.0 ? 0.0 : sb > 0.0 ? std::abs(power.slope) / sb : std::numeric_limits<double>::infinity();
+  c.power_slope_threshold = significance_threshold(c.power_error_dof);
+  // A slope known without error (exact points) is significant however small; one of zero is not.
+  if (c.power_slope_t < c.power_slope_threshold) constant_power();
   return c;
 }
 

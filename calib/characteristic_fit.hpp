@@ -2,6 +2,9 @@
 // Pressure and power characteristics of one element from its operating points (thesis Eqs. 2.7-2.8, Table 4.1):
 //   conveying (and any element that is not flow-neutral): Δp* = A2 (1 - V*/A1), P* = B2 (1 - V*/B1)
 //   flow-neutral (K60 for three flights, see mirror.hpp for the rule): Δp* = -A0 V*, P* = B0
+// A conveying element whose power line has no significant slope (|b| below Student's 95 % quantile times its
+// standard error, calib/significance.hpp) gets the constant P* = B0 as well: its B1 would be a root far outside the
+// points, of either sign, set by the noise (NANO16's C10 without p_bg: P* 1,458, 1,426, 1,459 gave B1 = -6.2).
 // Δp* is set exactly by the body force; V* and P* carry the noise of their time averages. When every point has a
 // V* standard error, the fits are weighted by the effective variance (Orear 1982): σ_eff^2 = σ_y^2 + b^2 σ_V^2,
 // with σ_y = 0 for Δp* and σ_P* for P* (which then needs a P* error on every point as well), and b the slope,
@@ -37,10 +40,17 @@ struct Estimate {
 
 struct Characteristic {
   bool neutral = false;
-  Estimate A1, A2, B1, B2;  // when !neutral
-  Estimate A0, B0;          // when neutral
+  bool power_constant = false;  // B0 instead of B1, B2: every neutral element, and a conveying one of flat power
+  Estimate A1, A2;              // when !neutral
+  Estimate A0;                  // when neutral
+  Estimate B1, B2;              // when !power_constant
+  Estimate B0;                  // when power_constant
+  // |slope| / its standard error of a conveying element's power line, the test that chose between the two; NaN
+  // for a neutral element (no line is fitted) and infinite for a line through exact points.
+  double power_slope_t = 0.0;
+  double power_slope_threshold = 0.0;
   double r2_pressure = 0.0;
-  double r2_power = 0.0;  // for a neutral element there is no slope to explain: NaN
+  double r2_power = 0.0;  // a constant power has no slope to explain: NaN
   std::size_t points = 0;
   // Degrees of freedom of the pressure and the power fit's standard errors: the scatter's n - p when the fit's
   // covariance rests on it, else the fewest of the point errors that weighted it; 0 when unknown.

@@ -22,12 +22,19 @@ void put_if_finite(nlohmann::json& j, const char* name, double v) {
 nlohmann::json characteristic_json(const Characteristic& c) {
   nlohmann::json j;
   j["flow_neutral"] = c.neutral;
+  j["power_constant"] = c.power_constant;
   if (c.neutral) {
     put(j, "A0", c.A0);
-    put(j, "B0", c.B0);
   } else {
     put(j, "A1", c.A1);
     put(j, "A2", c.A2);
+    // Why the power is a line or a constant: |slope| / stderr against Student's quantile.
+    put_if_finite(j, "power_slope_t", c.power_slope_t);
+    put_if_finite(j, "power_slope_threshold", c.power_slope_threshold);
+  }
+  if (c.power_constant) {
+    put(j, "B0", c.B0);
+  } else {
     put(j, "B1", c.B1);
     put(j, "B2", c.B2);
   }

@@ -156,7 +156,7 @@ nlohmann::json mirror_check(const CalibratedElement& simulated, const Calibrated
   const Characteristic& s = simulated.characteristic;
   const Characteristic& m = mirrored.characteristic;
   nlohmann::json out = nlohmann::json::object();
-  bool consistent = s.neutral == m.neutral;
+  bool consistent = s.neutral == m.neutral && s.power_constant == m.power_constant;
   const auto compare = [&](const char* key, const Estimate& a, const Estimate& b) {
     const double diff = std::abs(a.value - b.value), sigma = std::hypot(a.stderr_value, b.stderr_value);
     const double z = sigma > 0.0 ? diff / sigma : diff == 0.0 ? 0.0 : INFINITY;
@@ -164,14 +164,21 @@ nlohmann::json mirror_check(const CalibratedElement& simulated, const Calibrated
                 {"mirrored_stderr", b.stderr_value}, {"difference_in_stderr", z}};
     consistent = consistent && z < 3.0;
   };
-  if (s.neutral && m.neutral) {
-    compare("A0", s.A0, m.A0);
-    compare("B0", s.B0, m.B0);
-  } else if (!s.neutral && !m.neutral) {
-    compare("A1", s.A1, m.A1);
-    compare("A2", s.A2, m.A2);
-    compare("B1", s.B1, m.B1);
-    compare("B2", s.B2, m.B2);
+  if (s.neutral == m.neutral) {
+    if (s.neutral) {
+      compare("A0", s.A0, m.A0);
+    } else {
+      compare("A1", s.A1, m.A1);
+      compare("A2", s.A2, m.A2);
+    }
+  }
+  if (s.power_constant == m.power_constant) {
+    if (s.power_constant) {
+      compare("B0", s.B0, m.B0);
+    } else {
+      compare("B1", s.B1, m.B1);
+      compare("B2", s.B2, m.B2);
+    }
   }
   out["simulated"] = simulated.name;
   out["mirrored_from"] = mirrored.provenance.value("derived_from", "");

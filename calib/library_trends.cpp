@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <string_view>
 
 #include <fmt/format.h>
-#include <gsl/gsl_cdf.h>
 
 #include "calib/linear_fit.hpp"
 #include "calib/characteristic_fit.hpp"
+#include "calib/significance.hpp"
 
 namespace tsesim::calib {
 namespace {
@@ -28,10 +29,6 @@ Coefficient coefficient(const json& element, const char* key) {
   return {{c.value(key, std::nan("")), c.contains(err) ? c[err].get<double>() : 0.0}, c.value(dof, 0.0)};
 }
 
-// How many standard errors a difference must exceed: Student's two-sided 95 % quantile for the errors' degrees of
-// freedom (4.30 for 2, 2.23 for 10), or two when they are unknown (a library written before they were kept).
-double significance(double dof) { return dof > 0.0 ? gsl_cdf_tdist_Pinv(0.975, dof) : 2.0; }
-
 // Welch–Satterthwaite degrees of freedom of the combined error of a - b; 0 when either is unknown.
 double combined_dof(const Coefficient& a, const Coefficient& b) {
   if (!(a.dof > 0.0 && b.dof > 0.0)) return 0.0;
@@ -44,7 +41,7 @@ std::string show(const Estimate& e) { return fmt::format("{:.4g} ± {:.2g}", e.v
 std::string show(const Coefficient& c) { return show(c.e); }
 
 std::string show_threshold(double dof) {
-  return dof > 0.0 ? fmt::format("t = {:.3g} for {:.3g} dof", significance(dof), dof) : "2 standard errors, dof unknown";
+  return dof > 0.0 ? fmt::format("t = {:.3g} for {:.3g} dof", significance_threshold(dof), dof) : "2 standard errors, dof unknown";
 }
 
 double geometry_number(const json& element, const char* key) {
@@ -71,7 +68,7 @@ std::string verdict(const Steps& steps, bool up, std::string& thresholds) {
   for (const auto& [a, b] : steps) {
     const double d = (up ? 1.0 : -1.0) * (b.e.value - a.e.value);
     const double dof = combined_dof(a, b);
-    const double s = significance(dof) * std::hypot(a.e.stderr_value, b.e.stderr_value);
+    const double s = significance_threshold(dof) * std::hypot(a.e.stderr_value, b.e.stderr_value);
     thresholds += fmt::format("{}{}", thresholds.empty() ? "" : ", ", show_threshold(dof));
     failed = failed || d < -s;
     all = all && d > s;
@@ -131,7 +128,7 @@ TrendCheck origin_trend(const json& lib) {
     const double sa = std::sqrt(f.var_intercept);
     // The intercept's error rests on the scatter, or on the point errors and so on their period means.
     const double dof = f.scatter_dof > 0 ? static_cast<double>(f.scatter_dof) : errors ? point_dof : 0.0;
-    const bool holds = std::abs(f.intercept) <= significance(dof) * sa;
+    const bool holds = std::abs(f.intercept) <= significance_threshold(dof) * sa;
     verdicts.push_back(holds ? "holds" : "fails");
     t.evidence += fmt::format("{}: free line V*(dp* = 0) = {:.3g} ± {:.2g} ({} points; {}), A0 = {}", name, f.intercept,
                               sa, dp.size(), show_threshold(dof), show(coefficient(e, "A0")));
@@ -140,6 +137,11 @@ TrendCheck origin_trend(const json& lib) {
     t.verdict = std::all_of(verdicts.begin(), verdicts.end(), [](const std::string& x) { return x == "holds"; }) ? "holds" : "fails";
   if (t.evidence.empty()) t.evidence = "the library has no flow-neutral element";
   return t;
+}
+
+// B2 is the power at V* = 0; an element of constant power has it as B0.
+const char* at_zero_flow(const json& element, const char* key) {
+  return std::string_view(key) == "B2" && !element.at("characteristic").contains("B2") ? "B0" : key;
 }
 
 TrendCheck gap_trend(const json& lib) {
@@ -158,10 +160,11 @@ TrendCheck gap_trend(const json& lib) {
           geometry_number(base, "pitch_mm") != geometry_number(small, "pitch_mm"))
         continue;
       for (const char* key : {"A2", "B2"}) {
-        steps.emplace_back(coefficient(base, key), coefficient(small, key));
+        const Coefficient from = coefficient(base, at_zero_flow(base, key)), to = coefficient(small, at_zero_flow(small, key));
+        steps.emplace_back(from, to);
         t.evidence += fmt::format("{}{} {} {} -> {} {} (gaps {:g}/{:g} mm -> {:g}/{:g} mm)", t.evidence.empty() ? "" : "; ",
-                                  key, base.at("name").get<std::string>(), show(coefficient(base, key)),
-                                  small.at("name").get<std::string>(), show(coefficient(small, key)), s0, b0, s, b);
+                                  key, base.at("name").get<std::string>(), show(from),
+                                  small.at("name").get<std::string>(), show(to), s0, b0, s, b);
       }
     }
   }

@@ -29,28 +29,36 @@ Machine read_machine(const Node& n) {
   return m;
 }
 
-// The characteristic as the calibrator writes it (calib/characteristic_json): a flow-neutral element has
-// A0 and B0, any other A1 A2 B1 B2, each with a standard error. Mirror symmetry (z -> -z, calib/mirror.hpp)
-// turns a right-handed element into a left-handed one with A1 -> -A1, A2 -> -A2, B1 -> -B1 and B2 unchanged.
-// The library lists left-handed elements explicitly; these checks make sure their signs follow that rule, so
-// a sign slip in a fit cannot pass silently.
+// The characteristic as the calibrator writes it (calib/characteristic_json): a flow-neutral element has A0, any
+// other A1 and A2; the power is the constant B0 (every flow-neutral element, and a conveying one whose power line has
+// no significant slope: "power_constant") or the line B1 B2; each with a standard error. Mirror symmetry (z -> -z,
+// calib/mirror.hpp) turns a right-handed element into a left-handed one with A1 -> -A1, A2 -> -A2, B1 -> -B1 and
+// B2, B0 unchanged. The library lists left-handed elements explicitly; these checks make sure their signs follow
+// that rule, so a sign slip in a fit cannot pass silently. A library written before "power_constant" was kept has
+// it only for the flow-neutral elements.
 Characteristic read_characteristic(const Node& n, const std::string& hand) {
   Characteristic c;
   const bool neutral = n.boolean("flow_neutral");
-  c.pressure_neutral = c.power_neutral = neutral;
+  c.pressure_neutral = neutral;
+  c.power_constant = n.has("power_constant") ? n.boolean("power_constant") : neutral;
+  if (neutral && !c.power_constant) n.fail("power_constant", "true for a flow-neutral element (its power is B0)");
   const auto with_error = [&](const char* key, Range r) {
     const double v = n.number(key, r);
     n.number_or(std::string(key) + "_stderr", 0.0, Range::non_negative());
     return v;
   };
+  const Range same_sign = hand == "right" ? Range::positive() : Range{-INFINITY, 0.0, false, true};
   if (neutral) {
     c.A0 = with_error("A0", Range::positive());
-    c.B0 = with_error("B0", Range::positive());
   } else {
     if (hand == "neutral") n.fail("flow_neutral", "true for an element of hand \"neutral\"");
-    const Range same_sign = hand == "right" ? Range::positive() : Range{-INFINITY, 0.0, false, true};
     c.A1 = with_error("A1", same_sign);
     c.A2 = with_error("A2", same_sign);
+    for (const char* test : {"power_slope_t", "power_slope_threshold"}) n.number_or(test, 0.0, Range::non_negative());
+  }
+  if (c.power_constant) {
+    c.B0 = with_error("B0", Range::positive());
+  } else {
     c.B1 = with_error("B1", same_sign);
     c.B2 = with_error("B2", Range::positive());
   }

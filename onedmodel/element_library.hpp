@@ -18,18 +18,19 @@ struct Machine {
 };
 
 // Linear characteristics in V* = Vdot/(n D^3): Δp* = A2 (1 - V*/A1), or Δp* = -A0 V* for a flow-neutral
-// element; P* = B2 (1 - V*/B1), or P* = B0. Δp is the pressure rise in the axial (feed-to-die) direction.
+// element; P* = B2 (1 - V*/B1), or P* = B0 (a flow-neutral element, or one whose power does not move with V*
+// within its errors). Δp is the pressure rise in the axial (feed-to-die) direction.
 struct Characteristic {
   bool pressure_neutral = false;
   double A1 = 0.0, A2 = 0.0, A0 = 0.0;
-  bool power_neutral = false;
+  bool power_constant = false;
   double B1 = 0.0, B2 = 0.0, B0 = 0.0;
 
   // The same law written as V* = drag - conductance * Δp*, the form the 1-D model integrates.
   double drag_number() const { return pressure_neutral ? 0.0 : A1; }
   double conductance_number() const { return pressure_neutral ? 1.0 / A0 : A1 / A2; }
   double pressure_number(double v) const { return pressure_neutral ? -A0 * v : A2 * (1.0 - v / A1); }
-  double power_number(double v) const { return power_neutral ? B0 : B2 * (1.0 - v / B1); }
+  double power_number(double v) const { return power_constant ? B0 : B2 * (1.0 - v / B1); }
 };
 
 struct ElementSpec {

@@ -22,7 +22,16 @@ std::optional<double> characteristic_distance(const ElementSpec& from, const Ele
   const auto& a = from.ch;
   const auto& b = to.ch;
   if (a.pressure_neutral) return std::sqrt(0.5 * (sq(a.A0, b.A0) + sq(a.B0, b.B0)));
-  return std::sqrt(0.25 * (sq(a.A1, b.A1) + sq(a.A2, b.A2) + sq(a.B1, b.B1) + sq(a.B2, b.B2)));
+  double power_terms = 0.0;
+  if (!a.power_constant && !b.power_constant) {
+    power_terms = sq(a.B1, b.B1) + sq(a.B2, b.B2);
+  } else {
+    const double v = 0.5 * (a.A1 + b.A1);
+    const double pa = a.power_number(v), pb = b.power_number(v);
+    // A power line that falls to zero before the drag flow is no equivalent of one that does not.
+    power_terms = sq(a.power_number(0.0), b.power_number(0.0)) + (pa > 0.0 && pb > 0.0 ? sq(pa, pb) : INFINITY);
+  }
+  return std::sqrt(0.25 * (sq(a.A1, b.A1) + sq(a.A2, b.A2) + power_terms));
 }
 
 std::vector<Equivalent> nearest_equivalents(const ElementLibrary& from, const ElementLibrary& to) {

@@ -8,6 +8,8 @@
 // elements are compared only with flow-neutral ones. Within a class the distance is the root mean square of
 // the natural logarithms of the parameter ratios,
 //     d = sqrt( (1/4) Σ_{X ∈ A1, A2, B1, B2} ln²(X_to / X_from) )      (flow-neutral: X ∈ A0, B0, factor 1/2).
+// A constant power (B0) has no B1 or B2: where one of the two has one, the power's two terms compare P* at V* = 0
+// and at the mean of the two drag flows (A1) instead, which for two lines would not weigh B1 as directly.
 // The logarithm makes each term a relative difference that is symmetric (d(a, b) = d(b, a)) and independent
 // of the parameter's magnitude; d = 0.1 means the parameters differ by about 10 % (rms). The signs agree
 // within a class (SCHEMA.md sign rules), so every ratio is positive. The segregation exponents k are not in

@@ -91,6 +91,10 @@ TextTable equivalents_table(const std::vector<Equivalent>& table, const ElementL
     r.push_back(fmt::format("{:.4f}", q.distance));
     if (a.pressure_neutral)
       r.insert(r.end(), {ratio(b.A0, a.A0), "-", ratio(b.B0, a.B0), "-"});
+    else if (a.power_constant && b.power_constant)
+      r.insert(r.end(), {ratio(b.A1, a.A1), ratio(b.A2, a.A2), ratio(b.B0, a.B0), "-"});
+    else if (a.power_constant || b.power_constant)
+      r.insert(r.end(), {ratio(b.A1, a.A1), ratio(b.A2, a.A2), "-", "-"});
     else
       r.insert(r.end(), {ratio(b.A1, a.A1), ratio(b.A2, a.A2), ratio(b.B1, a.B1), ratio(b.B2, a.B2)});
     r.push_back(q.runner_up ? q.runner_up->name : "-");

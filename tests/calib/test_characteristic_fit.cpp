@@ -25,6 +25,7 @@ TEST(CalibCharacteristicFit, ExactConveyingPointsGiveTheAxisIntercepts) {
   const auto p = conveying({0.05, 0.15, 0.25}, 0.3, 12.0, 0.9, 8.0);
   const auto c = fit_characteristic(p, false);
   EXPECT_FALSE(c.neutral);
+  EXPECT_FALSE(c.power_constant);  // a slope without error is significant
   EXPECT_NEAR(c.A1.value, 0.3, 1e-12);
   EXPECT_NEAR(c.A2.value, 12.0, 1e-12);
   EXPECT_NEAR(c.B1.value, 0.9, 1e-12);
@@ -111,11 +112,41 @@ TEST(CalibCharacteristicFit, FlowNeutralElementGivesA0AndB0) {
   p[1].p_star = 6.02;
   const auto c = fit_characteristic(p, true);
   EXPECT_TRUE(c.neutral);
+  EXPECT_TRUE(c.power_constant);
   EXPECT_NEAR(c.A0.value, 40.0, 1e-12);
   EXPECT_NEAR(c.A0.stderr_value, 0.0, 1e-10);
   EXPECT_NEAR(c.B0.value, 6.02 / 3 + 4.0, 1e-12);
   EXPECT_NEAR(c.B0.stderr_value, 0.05 / std::sqrt(3.0), 1e-12);  // χ^2 = 0.107 < dof 2: stated errors stand
   EXPECT_TRUE(std::isnan(c.r2_power));
+}
+
+TEST(CalibCharacteristicFit, AConveyingElementWhosePowerDoesNotMoveWithinItsErrorsGetsAConstantB0) {
+  // P* of NANO16 C10 without p_bg (sitting 17's runs): 1,458, 1,426, 1,459 at V* 0.079, 0.029, -0.019, here with
+  // errors of 30 on 9 dof. The line's slope is 0.04 standard errors against Student's 2.26; its root B1 is about -260.
+  std::vector<OperatingPoint> p{{0.079, 0.0, 1458, 30, 5e-4, 9, 9}, {0.029, 3500, 1426, 30, 5e-4, 9, 9},
+                                {-0.019, 6800, 1459, 30, 5e-4, 9, 9}};
+  const auto c = fit_characteristic(p, false);
+  EXPECT_FALSE(c.neutral);
+  EXPECT_TRUE(c.power_constant);
+  EXPECT_LT(c.power_slope_t, 0.1);
+  EXPECT_NEAR(c.power_slope_threshold, 2.262, 1e-3);
+  EXPECT_NEAR(c.B0.value, (1458 + 1426 + 1459) / 3.0, 1e-9);  // equal errors: the plain mean
+  EXPECT_NEAR(c.B0.stderr_value, 30 / std::sqrt(3.0), 1e-9);   // χ^2 = 0.78 on 2 dof: the stated errors stand
+  EXPECT_EQ(c.power_error_dof, 9);
+  EXPECT_GT(c.A1.value, 0.0);
+  const auto j = characteristic_json(c);
+  EXPECT_TRUE(j.at("power_constant").get<bool>());
+  EXPECT_TRUE(j.contains("B0") && j.contains("A1") && j.contains("power_slope_t"));
+  EXPECT_FALSE(j.contains("B1") || j.contains("B2") || j.contains("r2_power"));
+  // A fall of 200 over the same points and errors is a slope of 4.7 standard errors: the line comes back.
+  p[0].p_star = 1400;
+  p[1].p_star = 1500;
+  p[2].p_star = 1600;
+  const auto sloped = fit_characteristic(p, false);
+  EXPECT_FALSE(sloped.power_constant);
+  EXPECT_GT(sloped.power_slope_t, 4.0);
+  EXPECT_FALSE(characteristic_json(sloped).contains("B0"));
+  EXPECT_GT(sloped.B1.value, 0.0);
 }
 
 TEST(CalibCharacteristicFit, OneNeutralRunCarriesTheErrorOfItsThroughput) {

@@ -69,13 +69,15 @@ TEST(CalibCli, QuickIsTheLibrarysNumericsAtACoarseSpacingAndAGivenOptionWins) {
   // Nothing is cached under the quick campaign's own folder, so --cached-only fails at the first point; run.json
   // still records the settings the campaign ran with.
   TempDir tmp;
-  const auto r = run_tsesim("-q calibrate --machine nano16 --elements C15 --quick --cached-only --pbg-Pa 4000 -o " +
+  const auto r = run_tsesim("-q calibrate --machine nano16 --elements C15 --quick --cached-only --shifting 2 -o " +
                             tmp.path().string());
   EXPECT_EQ(r.code, 2) << r.output;
   std::ifstream is(tmp.path() / "run.json");
   const auto in = nlohmann::json::parse(is).at("inputs");
   EXPECT_EQ(in.at("dx_mm").get<double>(), 0.4);
-  EXPECT_EQ(in.at("pbg_Pa").get<double>(), 4000.0);  // given, so not quick's 5000
+  EXPECT_EQ(in.at("pbg_Pa").get<double>(), 0.0);
+  EXPECT_EQ(in.at("shifting_over_tip_speed").get<double>(), 2.0);  // given, so not quick's 1
+  EXPECT_TRUE(in.at("tensile_instability_control").get<bool>());
   EXPECT_TRUE(in.at("hold_free_volume").get<bool>());
   EXPECT_EQ(in.at("density_diffusion_delta").get<double>(), 0.1);
   EXPECT_EQ(in.at("max_density_deviation").get<double>(), 0.25);

@@ -227,3 +227,28 @@ TEST(CalibLibraryWriter, PlotsShowTheSimulatedElementsWithTheirData) {
                           "mixing_rates.png", "segregation_C15_axial.png"})
     EXPECT_TRUE(fs::exists(tmp.path() / "plots" / png)) << png;
 }
+
+TEST(CalibLibraryWriter, AConveyingElementOfFlatPowerIsWrittenWithB0AndItsMirrorKeepsIt) {
+  // P* = 3000 at every V* (B1 far beyond the points) with the oracle's errors of 0.01: no significant slope.
+  TempDir tmp;
+  const auto flat = calibrated(tmp, {"C15", 0.09, 9000.0, 1e12, 3000.0, 0.0, 1e-3}, "C15", false);
+  ASSERT_TRUE(flat.characteristic.power_constant);
+  const auto lh = mirrored_element(flat, "C15-LH", config_of("nano16/C15-LH"));
+  const auto g = tsesim::geometry::ElementGeometry::load("nano16/C15");
+  const std::vector<CalibratedElement> both{flat, lh};
+  write_library(tmp.path() / "flat.json", library_json(g.machine(), both, {{"note", "test"}}));
+  const auto loaded = tsesim::oned::load_library(tmp.path() / "flat.json");
+  for (const char* name : {"C15", "C15-LH"}) {
+    const auto& ch = loaded.find(name)->ch;
+    EXPECT_TRUE(ch.power_constant) << name;
+    EXPECT_NEAR(ch.power_number(0.05), 3000.0, 1e-6) << name;
+  }
+  EXPECT_NEAR(loaded.find("C15-LH")->ch.A1, -0.09, 1e-9);
+  // A simulated twin of the same flat power agrees; one of a power line does not.
+  const auto same = calibrated(tmp, {"C15-LH", -0.09, -9000.0, -1e12, 3000.0, 0.0, 1e-3}, "C15-LH", false);
+  const auto check = mirror_check(same, lh);
+  EXPECT_TRUE(check["consistent"].get<bool>()) << check.dump();
+  EXPECT_TRUE(check.contains("B0"));
+  const auto sloped = calibrated(tmp, {"C15-LH", -0.09, -9000.0, -0.3, 3000.0, 0.0, 1e-3}, "C15-LH", false);
+  EXPECT_FALSE(mirror_check(sloped, lh)["consistent"].get<bool>());
+}

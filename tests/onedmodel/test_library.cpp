@@ -2,6 +2,9 @@
 
 #include <fstream>
 #include <sstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "common/config.hpp"
 #include "support.hpp"
@@ -20,7 +23,10 @@ std::string variant(const std::string& from, const std::string& to) {
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);
-  const auto path = std::filesystem::temp_directory_path() / "tsesim_test_library_variant.json";
+  // One file per test process and call: ctest runs the tests of this file side by side.
+  static int calls = 0;
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("tsesim_test_library_variant_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".json");
   std::ofstream(path) << text;
   return path.string();
 }
@@ -86,4 +92,22 @@ TEST(ElementLibrary, AShortTermRateIsReadButIsNoMixingKind) {
   EXPECT_EQ(lib.elements.front().mixing.count("k_cross"), 1u);
   expect_error_at(variant("\"k_cross\": 0.04,", "\"k_cross\": 0.04, \"k_quarter_short_term\": -0.2,"),
                   "/elements/0/mixing/k_quarter_short_term");
+}
+
+TEST(ElementLibrary, AConveyingElementOfConstantPowerHasB0InPlaceOfItsPowerLine) {
+  // C15-LH with a flat power: B0 for either hand, the pressure line kept.
+  const std::string line = "\"B1\": -0.3,\n        \"B2\": 3000";
+  const auto lib = load_library(variant(line, "\"power_constant\": true, \"B0\": 2900"));
+  const auto& ch = lib.find("C15-LH")->ch;
+  EXPECT_TRUE(ch.power_constant);
+  EXPECT_FALSE(ch.pressure_neutral);
+  for (double v : {-0.2, 0.0, 0.1}) EXPECT_DOUBLE_EQ(ch.power_number(v), 2900.0);
+  EXPECT_DOUBLE_EQ(ch.drag_number(), -0.09);
+  // Without the flag the line is required; a power line beside B0 is an unknown key; a flow-neutral element
+  // cannot have a power line.
+  expect_error_at(variant(line, "\"B0\": 2900"), "/elements/5/characteristic/B1");
+  expect_error_at(variant(line, "\"power_constant\": true, \"B0\": 2900, \"B1\": -0.3"),
+                  "/elements/5/characteristic/B1");
+  expect_error_at(variant("\"flow_neutral\": true", "\"flow_neutral\": true, \"power_constant\": false"),
+                  "/elements/4/characteristic/power_constant");
 }

@@ -30,7 +30,7 @@ ElementSpec neutral(const std::string& name, double A0, double B0) {
   e.name = name;
   e.type = "kneading";
   e.hand = "neutral";
-  e.ch.pressure_neutral = e.ch.power_neutral = true;
+  e.ch.pressure_neutral = e.ch.power_constant = true;
   e.ch.A0 = A0;
   e.ch.B0 = B0;
   return e;
@@ -46,6 +46,24 @@ TEST(Equivalents, DistanceIsTheRmsLogRatio) {
   EXPECT_NEAR(*characteristic_distance(a, twice), std::log(2.0), 1e-15);
   EXPECT_NEAR(*characteristic_distance(twice, a), *characteristic_distance(a, twice), 1e-15);
   EXPECT_NEAR(*characteristic_distance(neutral("n", 1000, 200), neutral("m", 1000 * std::numbers::e, 200)), std::sqrt(0.5), 1e-15);
+}
+
+TEST(Equivalents, AConstantPowerIsComparedByItsPowerAtNoFlowAndAtTheDragFlow) {
+  auto flat = conveying("f", 0.1, 5000, 0.0, 0.0);
+  flat.ch.power_constant = true;
+  flat.ch.B0 = 2000;
+  // A line of the same power at V* = 0 and at the mean drag flow 0.1: only A1 and the power there differ ...
+  const auto line = conveying("l", 0.1, 5000, 0.3, 2000);
+  const double expected = std::sqrt(0.25 * std::pow(std::log(2000.0 * (1 - 0.1 / 0.3) / 2000.0), 2));
+  EXPECT_NEAR(*characteristic_distance(flat, line), expected, 1e-15);
+  EXPECT_NEAR(*characteristic_distance(line, flat), expected, 1e-15);
+  // ... a line too flat to tell from it is at distance 0, and two constants compare B0 itself.
+  EXPECT_NEAR(*characteristic_distance(flat, conveying("g", 0.1, 5000, 1e12, 2000)), 0.0, 1e-9);
+  auto other = flat;
+  other.ch.B0 = 2000 * std::numbers::e;
+  EXPECT_NEAR(*characteristic_distance(flat, other), std::sqrt(0.5), 1e-15);
+  // A line whose power is gone before the drag flow is no equivalent.
+  EXPECT_TRUE(std::isinf(*characteristic_distance(flat, conveying("z", 0.1, 5000, 0.05, 2000))));
 }
 
 TEST(Equivalents, OnlyElementsOfOneClassAreCompared) {
