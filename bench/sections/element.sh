@@ -4,18 +4,23 @@
 # The rows of issue #9 that are not measured yet are listed as such, so that the report says so instead of
 # leaving a gap.
 
-# Spacings of the C15 front, the finest first (it is the reference): the thesis' 0.15 mm, whose three points took
-# 134 min on 1-2 threads (README "Status"). 0.15, 0.25 and 0.4 mm are in the shipped cache.
-element_c15_spacings() { if [ "$MODE" = full ]; then echo "0.15 0.25 0.3 0.4"; else echo "0.15 0.25 0.4"; fi; }
+# The shipped NANO16 library's numerics (README "Status"; without p_bg since sitting 18, when the exact flows were
+# found to fail with the p_bg of the library before).
+ELEMENT_LIBRARY_NUMERICS="--pbg-Pa 0 --tensile-control --shifting 1 --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25"
 
-# The shipped library's run settings (README "Status"): the C15 plan with three points and no extras, written to
-# DIR/lib_NAME.json; further arguments change one setting (the sweeps). One thread unless ELEMENT_THREADS says.
+# Spacings of the C15 front, the finest first (it is the reference). 0.25, 0.4 and 0.6 mm are in the shipped cache
+# with these numerics (0.25 mm: 482 s on 2 threads); the thesis' 0.15 mm took 134 min with the former numerics
+# and is the headline's (bench/sections/headline.sh).
+element_c15_spacings() { if [ "$MODE" = full ]; then echo "0.25 0.3 0.4 0.6"; else echo "0.25 0.4 0.6"; fi; }
+
+# The shipped library's run settings: the C15 plan with three points and no extras, written to DIR/lib_NAME.json;
+# further arguments change one setting (the sweeps). One thread unless ELEMENT_THREADS says.
 element_c15_calibrate() {
   local dx=$1 dir=$2 name=$3 only=$4
   shift 4
-  # shellcheck disable=SC2086 # $only is one flag or nothing
-  "$TSESIM" -q -j"${ELEMENT_THREADS:-1}" calibrate --machine nano16 --elements C15 --points 3 --extra-points 0 --dx-mm "$dx" --pbg-Pa 5000 \
-    --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25 --tol-abs-vstar 1e-3 $only "$@" \
+  # shellcheck disable=SC2086 # $only is one flag or nothing, the numerics a list of options
+  "$TSESIM" -q -j"${ELEMENT_THREADS:-1}" calibrate --machine nano16 --elements C15 --points 3 --extra-points 0 --dx-mm "$dx" \
+    $ELEMENT_LIBRARY_NUMERICS --tol-abs-vstar 1e-3 $only "$@" \
     --cache "$dir/runs" --output "$dir/lib_$name.json" -o "$dir/cal_$name"
 }
 
@@ -77,9 +82,8 @@ GP
 ### C15 characteristic against the finest affordable spacing
 
 \`tsesim calibrate --machine nano16 --elements C15 --points 3 --extra-points 0 --dx-mm DX\` with the shipped
-library's settings (\`--pbg-Pa 5000 --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25\`) on a
-copy of the shipped run cache${only:+ with \`--cached-only\`}: $how (1 thread, the 0.15 mm runs 1-2 threads; the
-particle-steps do not depend on either, and the plots use them). A plan starts from every cached run of its
+library's settings (\`$ELEMENT_LIBRARY_NUMERICS\`) on a copy of the shipped run cache${only:+ with
+\`--cached-only\`}: $how (1 or 2 threads; the particle-steps do not depend on either, and the plots use them). A plan starts from every cached run of its
 spacing, so a spacing may fit more than three points. Errors are against the finest spacing,
 $(element_c15_spacings | cut -d' ' -f1) mm. Plot: \`element_c15.png\`.
 
@@ -95,7 +99,7 @@ EOF
 # no commas (they become CSV fields). ARGS after "plain:" replace the library's settings instead of adding to them:
 # calibrate --quick, and the --quick of sitting 11 that the front replaced. ARGS after "fresh:" are added to the
 # library's settings and run in a cache of their own, every time: a warm start is not a run input, so cached runs
-# from rest would answer it.
+# from rest would answer it. The former library's runs (with p_bg) are in the shipped cache.
 element_sweep_variants() {
   cat <<'EOF'
 library settings|
@@ -108,7 +112,7 @@ window 4 tau|--window-tau 4
 steady after 20 tau|--min-tau 20
 warm start from the last point (idea 5)|fresh: --warm-start
 calibrate --quick|plain: --quick
-old --quick: dx 0.3 mm and thesis numerics|plain: --dx-mm 0.3 --tol 0.1 --max-rev 0.5 --points 3
+the former library's numerics: p_bg 5000 Pa without tensile control or shifting|plain: --dx-mm 0.4 --pbg-Pa 5000 --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25 --tol-abs-vstar 1e-3 --points 3 --extra-points 0
 EOF
 }
 
@@ -167,8 +171,8 @@ GP
 ### Element numerics, one setting at a time (DESIGN.md §7 ideas 1-4)
 
 The library's C15 plan at dx = $dx mm (as above) with one setting changed; then \`calibrate --quick\` as it is, and
-the --quick that it replaced (dx 0.3 mm with the element run's own defaults: thesis p_bg, plain continuity; tol 0.1,
-at most 0.5 rev), whose "change" mixes all of that. Options marked "plain:" are the whole set; "fresh:" runs every
+the numerics of the library before sitting 18 (p_bg 5,000 Pa without tensile control or shifting), whose "change"
+is what p_bg does. Options marked "plain:" are the whole set; "fresh:" runs every
 time in a cache of its own (the warm start is not a run input, so the runs from rest would answer it from the
 cache), and its plan fits its own points only, where the others also fit every cached point of their spacing. The runs are cached in
 \`bench/element_runs/nano16/\`${only:+ and refitted here (\`--cached-only\`; \`--full\` runs what is missing)}.
@@ -207,8 +211,8 @@ element_step_costs() {
     run="$dir/run"
     rm -rf "$run"
     # shellcheck disable=SC2086 # $args is a list of options
-    if ! "$TSESIM" -q -j1 element nano16/C15 --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25 \
-      --pbg-Pa 5000 --dx-mm 0.4 --max-rev 0.01 --checkpoint-min 0 $args -o "$run" >/dev/null 2>"$run.stderr"; then
+    if ! "$TSESIM" -q -j1 element nano16/C15 $ELEMENT_LIBRARY_NUMERICS \
+      --dx-mm 0.4 --max-rev 0.01 --checkpoint-min 0 $args -o "$run" >/dev/null 2>"$run.stderr"; then
       record_failure "element step cost: $name: $(tail -c 300 "$run.stderr" | tr '\n' ' ')"
       [ -n "$base" ] || base=failed  # the library settings' row: without it no cost is against anything
       continue
@@ -249,7 +253,7 @@ section_element() {
 
 | benchmark of issue #9 | measured by | state |
 | --- | --- | --- |
-| Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | section headline (`--only headline`, or `--full`): `tsesim -j2 calibrate` with the library's settings and `--dx-mm 0.15` in an empty cache, timed end to end | its verdict there (not part of the quick suite); the shipped cache's 0.15 mm runs are the front's reference |
+| Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | section headline (`--only headline`, or `--full`): `tsesim -j2 calibrate` with the library's settings and `--dx-mm 0.15` in an empty cache, timed end to end | its verdict there (not part of the quick suite); the front's reference is 0.25 mm, the finest spacing cached with the library's numerics |
 | Element sweeps of dx, c, time-step factor, cell length, averaging window | the two tables above | measured on C15 (dx at the library's settings, the rest at dx = 0.4 mm) |
 | DESIGN.md §7 ideas 1-4 (smallest periodic cell, c, time-step factor, steady-state detection and window) | the sweep table above | on and off, or two settings each, on C15; the time step is a fixed factor on the limits, not adaptive |
 | DESIGN.md §7 idea 5 (warm start from a converged field) | the sweep table above (`--warm-start`) | on and off on C15; off by default, as it saves no steps there (README "Benchmarks") |

@@ -1,7 +1,8 @@
 # The headline of issue #9 (sourced by bench/run_benchmarks): the C15 characteristic at the thesis' dx = 0.15 mm,
 # end to end on 2 threads in an empty cache, against the aim of 30 minutes on 2 cores. It runs only when named
 # (--only headline) or with --full, since it takes longer than the whole quick suite. The coefficients are compared
-# with the 0.15 mm runs of the shipped cache (made with earlier binaries, the same inputs).
+# with the 0.15 mm runs of the shipped cache (made with earlier binaries, the same inputs) where it has them; with
+# the library's numerics it has none yet, and this run's cache files, copied there, would be the first.
 
 HEADLINE_AIM_S=1800
 
@@ -18,14 +19,17 @@ section_headline() {
   fi
   wall=$(elapsed_s "$t0")
   line=$(element_c15_line "$dir/lib_new.json")
-  if ! element_c15_calibrate 0.15 "$dir/shipped" ref --cached-only >"$dir/shipped/calibrate.log" 2>&1; then
-    record_failure "headline: the shipped 0.15 mm runs did not refit: $(grep -m3 error "$dir/shipped/calibrate.log" | tr '\n' ' ')"
-    return 0
+  local compared="" rows
+  if element_c15_calibrate 0.15 "$dir/shipped" ref --cached-only >"$dir/shipped/calibrate.log" 2>&1; then
+    ref=$(element_c15_line "$dir/shipped/lib_ref.json")
+    errors=$(element_errors "$ref" "$line")
+    compared="Against the shipped cache's 0.15 mm runs (earlier binaries, the same inputs) A1, A2, B1, B2 differ by $(cut -d, -f1-4 <<<"$errors" | sed 's/,/ %, /g') %."
+    rows="shipped cache,$ref"$'\n'
+  else
+    compared="The shipped cache has no 0.15 mm runs with these numerics to compare with; this run's cache files (\`$dir/runs/\`), copied into \`configs/library/runs/nano16/\`, would be the first."
   fi
-  ref=$(element_c15_line "$dir/shipped/lib_ref.json")
-  printf 'run,points,A1,A2,B1,B2,revolutions,wall_s,particle_steps\nshipped cache,%s\nthis run,%s\n' "$ref" "$line" |
-    write_atomic "$csv"
-  errors=$(element_errors "$ref" "$line")
+  rows+="this run,$line"$'\n'
+  printf 'run,points,A1,A2,B1,B2,revolutions,wall_s,particle_steps\n%s' "$rows" | write_atomic "$csv"
   verdict="met"
   if awk -v w="$wall" -v a="$HEADLINE_AIM_S" 'BEGIN { exit !(w > a) }'; then
     verdict="missed by $(awk -v w="$wall" -v a="$HEADLINE_AIM_S" 'BEGIN { printf "%.2f", w / a }') times"
@@ -36,8 +40,7 @@ section_headline() {
 \`bench/run_benchmarks --only headline\`: \`tsesim -j2 calibrate --machine nano16 --elements C15 --points 3
 --extra-points 0 --dx-mm 0.15\` with the library's settings in an empty cache, timed end to end (scene, packing,
 three runs, fits, library and plots): **$(printf '%.0f' "$wall") s, aim $HEADLINE_AIM_S s: $verdict.** Particle-steps
-per second of the whole command: $(awk -F, -v w="$wall" '{ printf "%.3g", $8 / w }' <<<"$line"). Against the shipped
-cache's 0.15 mm runs (earlier binaries, the same inputs) A1, A2, B1, B2 differ by $(cut -d, -f1-4 <<<"$errors" | sed 's/,/ %, /g') %.
+per second of the whole command: $(awk -F, -v w="$wall" '{ printf "%.3g", $8 / w }' <<<"$line"). $compared
 
 | run | points | A1 | A2 | B1 | B2 | revolutions | wall time of the runs [s] | particle-steps |
 | --- | --- | --- | --- | --- | --- | --- | --- | --- |
