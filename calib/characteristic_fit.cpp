@@ -8,11 +8,13 @@
 #include <fmt/format.h>
 
 #include "calib/linear_fit.hpp"
-#include "calib/significance.hpp"
 #include "common/errors.hpp"
 
 namespace tsesim::calib {
 namespace {
+
+// Standard errors a conveying element's power slope must reach to be kept (characteristic_fit.hpp).
+constexpr double kPowerSlopeStandardErrors = 2.0;
 
 // (a, b) of y = a + b x -> (root -a/b, intercept a) with propagated errors.
 void intercepts(const LineFit& f, Estimate& root, Estimate& intercept) {
@@ -125,7 +127,7 @@ Characteristic fit_characteristic(std::span<const OperatingPoint> points, bool n
   c.power_error_dof = error_dof(power.scatter_dof, points, v_errors && p_errors, p_errors);
   const double sb = std::sqrt(power.var_slope);
   c.power_slope_t = power.slope == 0.0 ? 0.0 : sb > 0.0 ? std::abs(power.slope) / sb : std::numeric_limits<double>::infinity();
-  c.power_slope_threshold = significance_threshold(c.power_error_dof);
+  c.power_slope_threshold = kPowerSlopeStandardErrors;
   // A slope known without error (exact points) is significant however small; one of zero is not.
   if (c.power_slope_t < c.power_slope_threshold) constant_power();
   return c;

@@ -2,9 +2,13 @@
 // Pressure and power characteristics of one element from its operating points (thesis Eqs. 2.7-2.8, Table 4.1):
 //   conveying (and any element that is not flow-neutral): Δp* = A2 (1 - V*/A1), P* = B2 (1 - V*/B1)
 //   flow-neutral (K60 for three flights, see mirror.hpp for the rule): Δp* = -A0 V*, P* = B0
-// A conveying element whose power line has no significant slope (|b| below Student's 95 % quantile times its
-// standard error, calib/significance.hpp) gets the constant P* = B0 as well: its B1 would be a root far outside the
-// points, of either sign, set by the noise (NANO16's C10 without p_bg: P* 1,458, 1,426, 1,459 gave B1 = -6.2).
+// A conveying element whose power line's slope lies within two standard errors of zero gets the constant P* = B0
+// instead: its B1 would be a root far outside the points, of either sign, set by the noise (NANO16's C10 without
+// p_bg: P* 1,458, 1,426, 1,437, 1,459, a slope of 1.3 standard errors, B1 = -6.2). The line is the model and the
+// constant the exception, so the test asks whether the points show a slope at all, at the usual two standard
+// errors, not whether they prove one at Student's 95 % for the line's degrees of freedom: a three-point line whose
+// error rests on its scatter has one, would need 12.7 standard errors, and lines the plots show plainly falling
+// (C15 at dx = 0.25 mm: 6.4) would pass for flat.
 // Δp* is set exactly by the body force; V* and P* carry the noise of their time averages. When every point has a
 // V* standard error, the fits are weighted by the effective variance (Orear 1982): σ_eff^2 = σ_y^2 + b^2 σ_V^2,
 // with σ_y = 0 for Δp* and σ_P* for P* (which then needs a P* error on every point as well), and b the slope,

@@ -122,14 +122,14 @@ TEST(CalibCharacteristicFit, FlowNeutralElementGivesA0AndB0) {
 
 TEST(CalibCharacteristicFit, AConveyingElementWhosePowerDoesNotMoveWithinItsErrorsGetsAConstantB0) {
   // P* of NANO16 C10 without p_bg (sitting 17's runs): 1,458, 1,426, 1,459 at V* 0.079, 0.029, -0.019, here with
-  // errors of 30 on 9 dof. The line's slope is 0.04 standard errors against Student's 2.26; its root B1 is about -260.
+  // errors of 30 on 9 dof. The line's slope is 0.04 standard errors against 2; its root B1 is about -260.
   std::vector<OperatingPoint> p{{0.079, 0.0, 1458, 30, 5e-4, 9, 9}, {0.029, 3500, 1426, 30, 5e-4, 9, 9},
                                 {-0.019, 6800, 1459, 30, 5e-4, 9, 9}};
   const auto c = fit_characteristic(p, false);
   EXPECT_FALSE(c.neutral);
   EXPECT_TRUE(c.power_constant);
   EXPECT_LT(c.power_slope_t, 0.1);
-  EXPECT_NEAR(c.power_slope_threshold, 2.262, 1e-3);
+  EXPECT_EQ(c.power_slope_threshold, 2.0);
   EXPECT_NEAR(c.B0.value, (1458 + 1426 + 1459) / 3.0, 1e-9);  // equal errors: the plain mean
   EXPECT_NEAR(c.B0.stderr_value, 30 / std::sqrt(3.0), 1e-9);   // χ^2 = 0.78 on 2 dof: the stated errors stand
   EXPECT_EQ(c.power_error_dof, 9);
@@ -147,6 +147,14 @@ TEST(CalibCharacteristicFit, AConveyingElementWhosePowerDoesNotMoveWithinItsErro
   EXPECT_GT(sloped.power_slope_t, 4.0);
   EXPECT_FALSE(characteristic_json(sloped).contains("B0"));
   EXPECT_GT(sloped.B1.value, 0.0);
+  // A short line whose error rests on its scatter (no point errors, one degree of freedom) and shows its fall at 4.7
+  // standard errors keeps it: Student's 12.7 for that one dof is not asked for.
+  const std::vector<OperatingPoint> three{{0.1, 1000 * (1 - 0.1 / 0.12), 1500}, {0.05, 1000 * (1 - 0.05 / 0.12), 1524},
+                                          {0.0, 1000, 1535}};
+  const auto short_line = fit_characteristic(three, false);
+  EXPECT_GT(short_line.power_slope_t, 2.0);
+  EXPECT_LT(short_line.power_slope_t, 12.7);
+  EXPECT_FALSE(short_line.power_constant);
 }
 
 TEST(CalibCharacteristicFit, OneNeutralRunCarriesTheErrorOfItsThroughput) {
