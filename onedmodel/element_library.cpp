@@ -31,7 +31,7 @@ Machine read_machine(const Node& n) {
 
 // The characteristic as the calibrator writes it (calib/characteristic_json): a flow-neutral element has A0, any
 // other A1 and A2; the power is the constant B0 (every flow-neutral element, and a conveying one whose power line has
-// no significant slope: "power_constant") or the line B1 B2; each with a standard error. Mirror symmetry (z -> -z,
+// a slope within two standard errors of zero: "power_constant") or the line B1 B2; each with a standard error. Mirror symmetry (z -> -z,
 // calib/mirror.hpp) turns a right-handed element into a left-handed one with A1 -> -A1, A2 -> -A2, B1 -> -B1 and
 // B2, B0 unchanged. The library lists left-handed elements explicitly; these checks make sure their signs follow
 // that rule, so a sign slip in a fit cannot pass silently. A library written before "power_constant" was kept has
