@@ -175,6 +175,41 @@ TrendCheck gap_trend(const json& lib) {
   return t;
 }
 
+// Stokes flow is reciprocal: the torque that a pressure flow puts on the screws is the pressure that their turning
+// builds, so the power falls with throughput at the slope of the pressure at no flow, B2/B1 = A2 (README "How P*
+// is measured").
+// The slope's error is the power fit's, from its t where the library gives it (B1 and B2 are correlated).
+TrendCheck reciprocity_trend(const json& lib) {
+  TrendCheck t{"power slope B2/B1 = A2 (Stokes reciprocity)", "not checkable", ""};
+  std::vector<std::string> verdicts;
+  for (const auto& e : lib.at("elements")) {
+    const auto& c = e.at("characteristic");
+    if (c.at("flow_neutral").get<bool>() || !c.contains("A2")) continue;
+    const std::string name = e.at("name").get<std::string>();
+    if (!t.evidence.empty()) t.evidence += "; ";
+    if (!c.contains("B1")) {
+      t.evidence += fmt::format("{}: constant power B0 (no slope), A2 = {}", name, show(coefficient(e, "A2")));
+      verdicts.push_back("fails");
+      continue;
+    }
+    const Coefficient a2 = coefficient(e, "A2");
+
+    const Coefficient b1 = coefficient(e, "B1"), b2 = coefficient(e, "B2");
+    const double slope_rel = c.contains("power_slope_t") ? 1.0 / c["power_slope_t"].get<double>()
+                                                         : std::hypot(b1.e.stderr_value / b1.e.value, b2.e.stderr_value / b2.e.value);
+    const double ratio = b2.e.value / b1.e.value / a2.e.value;
+    const double rel = std::hypot(slope_rel, a2.e.stderr_value / a2.e.value);
+    const double dof = std::min(c.value("power_error_dof", 0.0), a2.dof);
+    const double err = std::abs(ratio) * rel;
+    verdicts.push_back(std::abs(ratio - 1.0) <= significance_threshold(dof) * err ? "holds" : "fails");
+    t.evidence += fmt::format("{}: (B2/B1)/A2 = {:.3f} ± {:.2g}", name, ratio, err);
+  }
+  if (!verdicts.empty())
+    t.verdict = std::all_of(verdicts.begin(), verdicts.end(), [](const std::string& x) { return x == "holds"; }) ? "holds" : "fails";
+  if (t.evidence.empty()) t.evidence = "the library has no conveying element";
+  return t;
+}
+
 std::string cell(const json& e, const char* key) {
   const auto& c = e.at("characteristic");
   return c.contains(key) ? show(coefficient(e, key)) : "-";
@@ -184,7 +219,7 @@ std::string cell(const json& e, const char* key) {
 
 std::vector<TrendCheck> trend_checks(const json& library) {
   return {pitch_trend(library, "A1", true), pitch_trend(library, "A2", false), origin_trend(library),
-          gap_trend(library)};
+          gap_trend(library), reciprocity_trend(library)};
 }
 
 std::string library_table(const json& library) {

@@ -120,6 +120,7 @@ EOF
 # refits them, --full runs what is missing (about 25 min on 1 thread for all).
 element_c15_sweeps() {
   local dx=0.4 dir="$OUT/element_sweeps" csv="$OUT/element_sweeps.csv" only="" base="" line rows="" n=0 name args
+  local uncached=""
   if [ -z "${ELEMENT_REFERENCE:-}" ]; then
     record_failure "element sweep: no reference (the C15 front above failed)"
     return
@@ -142,7 +143,12 @@ element_c15_sweeps() {
       lib="$dir/fresh_v$n/lib_v$n.json"
       element_c15_calibrate "$dx" "$dir/fresh_v$n" "v$n" "" ${args#fresh:}
     else element_c15_calibrate "$dx" "$dir" "v$n" "$only" $args; fi >"$dir/.calibrate.log" 2>&1; then
-      record_failure "element sweep: C15 $name: calibrate failed: $(grep -m3 error "$dir/.calibrate.log" | tr '\n' ' ')"
+      # A variant whose runs are not cached is not measured yet, which is no failed check.
+      if [ -n "$only" ] && grep -q "only cached runs are used" "$dir/.calibrate.log"; then
+        uncached+="${uncached:+; }$name"
+      else
+        record_failure "element sweep: C15 $name: calibrate failed: $(grep -m3 error "$dir/.calibrate.log" | tr '\n' ' ')"
+      fi
       continue
     fi
     line=$(element_c15_line "$lib")
@@ -185,6 +191,8 @@ circles: the spacings above).
 EOF
   awk -F, 'NR > 1 { printf "| %s | `%s` | %s | %.4g | %.4g | %.4g | %.4g | %.3g | %.0f | %.3g | %s, %s, %s, %s (**%s**) | %s, %s, %s, %s (**%s**) |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14, $15, $16, $17, $18, $19, $20 }' "$csv"
   echo
+  # shellcheck disable=SC2016 # the backquotes are Markdown
+  [ -z "$uncached" ] || printf 'Not in the cache, so not refitted here (`--full` runs them): %s.\n\n' "$uncached"
 }
 
 # DESIGN.md §7 ideas 6 (the skin of the neighbour lists), 7 and 8, and the conveying screws' distance table, by the

@@ -59,7 +59,13 @@ nlohmann::json element_run_inputs(const std::string& element, const ElementScene
   if (o.hold_free_volume) inputs["hold_free_volume"] = true;
   if (o.density_diffusion_delta > 0.0) inputs["density_diffusion_delta"] = o.density_diffusion_delta;
   if (o.shifting_over_tip_speed > 0.0) inputs["shifting_over_tip_speed"] = o.shifting_over_tip_speed;
-  if (o.tensile_instability_control) inputs["tensile_instability_control"] = true;
+  if (o.tensile_instability_control) {
+    inputs["tensile_instability_control"] = true;
+    // The entries before the wall carried the tension of the particles that the control does not push (sitting
+    // 19) are not reused. A mixing run keeps its key: the traction does not move the fluid, so its k values are
+    // the same, and the library takes nothing else from it.
+    if (!c.mixing) inputs["wall_traction"] = "reaction_of_the_sum_form_force_on_the_fluid";
+  }
   inputs["control"] = element_run_control_json(c);
   return inputs;
 }

@@ -86,9 +86,9 @@ void Simulation::evaluate_rates_with() {
       const double ri = pri < 0.0 ? eps_neg * -pri : 0.0;
       // Tensile instability control (Sun et al. 2017): under tension the pressure gradient takes the difference
       // form, which cannot pull particles together; its ghost across a wall has the particle's own pressure, so
-      // the wall pushes nothing (the repulsion still keeps the particle out).
+      // the wall pushes nothing (the repulsion still keeps the particle out). The wall still carries the
+      // particle's pressure: its traction is -p n whichever form moves the fluid.
       const bool difference = tensile_control && pi < 0.0;
-      const double p_wall = difference ? 0.0 : pi;
       double drho = 0, diff = 0, ax = 0, ay = 0, az = 0, sx = 0, sy = 0, sz = 0;
       long count = 0;
       for (const int *jp = list_.begin(i), *jend = list_.end(i); jp != jend; ++jp) {
@@ -171,7 +171,8 @@ void Simulation::evaluate_rates_with() {
             sy -= G.y();
             sz -= G.z();
           }
-          Vec3 push = (2.0 * p_wall / rhoi) * G;
+          const Vec3 pressure_push = (2.0 * pi / rhoi) * G;
+          Vec3 push = difference ? Vec3::Zero() : pressure_push;
           if (k == near && near_d < r0) {
             // Bounded: a particle already inside the solid gets the full push, not an explosive one, and
             // the stability guard reports it.
@@ -190,14 +191,17 @@ void Simulation::evaluate_rates_with() {
           // moving rigidly with the wall (its rotation carried over the distance d). For a fixed or sliding
           // wall the two are the same and this is Newton's third law.
           //
-          // The pressure traction is the reaction of the push on the fluid, p_bg included. The quadrature of a
-          // uniform p_bg over the particles next to a turning screw is not zero (its exact value is), but the
-          // fluid feels it: leaving it out of the wall's traction gave a P* that drifted for the whole run as the
-          // layers at the flanks rearranged, while the full traction stayed steady. Its share is reported apart.
+          // The pressure traction is the reaction of the pressure push of the sum form, p_bg included (under
+          // tension control the fluid is not pushed, but leaving the tension out of the traction made the power
+          // of a pressure flow break the reciprocity of Stokes flow, B2/B1 = A2, by a factor of 4 to 11). The
+          // quadrature of a uniform p_bg over the particles next to a turning screw is not zero (its exact value
+          // is), but the fluid feels it: leaving it out of the wall's traction gave a P* that drifted for the
+          // whole run as the layers at the flanks rearranged, while the full traction stayed steady. Its share is
+          // reported apart.
           const auto& nq = pn[k];
           const Vec3 dv_rigid = dv - nq.distance * spin[w].cross(nq.normal);
           const Vec3 f_bg = (-2.0 * m * p_bg / rhoi) * G, f_visc = (m * cvis) * dv_rigid;
-          const Vec3 f = -m * push + f_visc;
+          const Vec3 f = -m * (difference ? push + pressure_push : push) + f_visc;
           const Vec3 lever = xv - nq.distance * nq.normal - axis_point[w];
           acc[0] += f.x();
           acc[1] += f.y();

@@ -90,11 +90,11 @@ TEST(CalibCli, LibraryCommandPrintsTheTableAndTheTrendChecks) {
   const auto r = run_tsesim("library " + lib.string(), "2>&1");
   EXPECT_EQ(r.code, 0) << r.output;
   for (const char* s : {"C15-LH", "A1 grows with pitch", "A2 falls with pitch", "the smaller gap raises A2 and B2",
-                        "flow-neutral elements pass through the origin"})
+                        "flow-neutral elements pass through the origin", "power slope B2/B1 = A2 (Stokes reciprocity)"})
     EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
   const auto j = run_tsesim("library --json " + lib.string(), "2>/dev/null");
   EXPECT_EQ(j.code, 0);
-  EXPECT_EQ(nlohmann::json::parse(j.output).size(), 4u);
+  EXPECT_EQ(nlohmann::json::parse(j.output).size(), 5u);
   const fs::path bad = tmp.path() / "bad.json";
   std::ofstream(bad) << R"({"schema": "tsesim-element-library/1", "machine": {}, "elements": []})";
   const auto b = run_tsesim("library " + bad.string());

@@ -116,3 +116,25 @@ TEST(CalibLibraryTrends, FewPeriodMeansWidenTheThresholdToStudentsQuantile) {
   EXPECT_EQ(wide.verdict, "holds") << wide.evidence;
   EXPECT_NE(wide.evidence.find("t = 4.3 for 2 dof"), std::string::npos) << wide.evidence;
 }
+
+// Stokes flow is reciprocal: the power falls with throughput at the slope B2/B1 = A2 (README "How P* is measured").
+TEST(CalibLibraryTrends, ReciprocityHoldsWhereThePowerFallsAtTheSlopeOfThePressureAtNoFlow) {
+  const std::string claim = "power slope B2/B1 = A2 (Stokes reciprocity)";
+  auto reciprocal = conveying("C15", 15, 0.12, 9000, 2700, 0.01);
+  reciprocal["characteristic"]["B1"] = 2700.0 / 9000.0;
+  reciprocal["characteristic"]["power_slope_t"] = 100.0;
+  EXPECT_EQ(by_claim(library({reciprocal, neutral(0.0)})).at(claim).verdict, "holds");
+  // 20 % steeper than reciprocity with a slope known to 1 % (t = 100) and A2 to 1 %: 14 combined errors.
+  auto steep = reciprocal;
+  steep["characteristic"]["B1"] = 0.8 * 2700.0 / 9000.0;
+  const auto c = by_claim(library({steep})).at(claim);
+  EXPECT_EQ(c.verdict, "fails");
+  EXPECT_NE(c.evidence.find("C15: (B2/B1)/A2 = 1.250"), std::string::npos) << c.evidence;
+  // A flat power line breaks it: reciprocity wants the slope A2, not zero.
+  auto flat = reciprocal;
+  flat["characteristic"].erase("B1");
+  flat["characteristic"].erase("B2");
+  flat["characteristic"]["B0"] = 2000.0;
+  EXPECT_EQ(by_claim(library({flat})).at(claim).verdict, "fails");
+  EXPECT_EQ(by_claim(library({neutral(0.0)})).at(claim).verdict, "not checkable");
+}

@@ -157,6 +157,29 @@ TEST(TensileControl, AUniformTensionMovesNothingWhereTheSumFormPullsTheParticles
   EXPECT_EQ(max_speed(difference), 0.0);
 }
 
+// The control changes how the fluid is pushed, not what the wall carries: a wall under a tensed fluid is pulled by
+// -p per unit area. When the wall took only the reaction of the push it felt nothing under tension, and the screws'
+// power in a pressure flow broke the reciprocity of Stokes flow (README "How P* is measured").
+TEST(TensileControl, AWallUnderATensedFluidIsPulledAsWithoutTheControl) {
+  const auto stretched = [](bool control) {
+    sph::Setup s = at_rest(true, 0.0);
+    s.numerics.tensile_instability_control = control;
+    s.particles.rho.assign(s.particles.size(), 0.99 * kRho);
+    return s;
+  };
+  Simulation sum(stretched(false)), difference(stretched(true));
+  run_steps(sum, 1);
+  run_steps(difference, 1);
+  const double p = kRho * 10.0 * 10.0 / 7.0 * (std::pow(0.99, 7) - 1.0), area = kL * kL;
+  ASSERT_LT(p, -900.0);
+  // The fluid lies above the bottom wall, so its pressure pushes that wall down: a tension pulls it up.
+  const double exact = -p * area;
+  EXPECT_NEAR(sum.wall_force(0).y(), exact, 0.05 * exact);
+  // In the one step the sum form has drawn its first layer a little towards the wall (0.2 %).
+  EXPECT_NEAR(difference.wall_force(0).y(), sum.wall_force(0).y(), 1e-2 * exact);
+  EXPECT_NEAR(difference.wall_force(1).y(), -exact, 0.05 * exact);  // the jitter makes the two walls differ by 3 %
+}
+
 TEST(ParticleShifting, ANegativeSpeedIsRefused) {
   EXPECT_THROW(Simulation(at_rest(false, -1.0)), InputError);
 }
