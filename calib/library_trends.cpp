@@ -186,14 +186,13 @@ TrendCheck reciprocity_trend(const json& lib) {
     const auto& c = e.at("characteristic");
     if (c.at("flow_neutral").get<bool>() || !c.contains("A2")) continue;
     const std::string name = e.at("name").get<std::string>();
+    const Coefficient a2 = coefficient(e, "A2");
     if (!t.evidence.empty()) t.evidence += "; ";
     if (!c.contains("B1")) {
-      t.evidence += fmt::format("{}: constant power B0 (no slope), A2 = {}", name, show(coefficient(e, "A2")));
+      t.evidence += fmt::format("{}: constant power B0 (no slope), A2 = {}", name, show(a2));
       verdicts.push_back("fails");
       continue;
     }
-    const Coefficient a2 = coefficient(e, "A2");
-
     const Coefficient b1 = coefficient(e, "B1"), b2 = coefficient(e, "B2");
     const double slope_rel = c.contains("power_slope_t") ? 1.0 / c["power_slope_t"].get<double>()
                                                          : std::hypot(b1.e.stderr_value / b1.e.value, b2.e.stderr_value / b2.e.value);

@@ -171,16 +171,20 @@ void Simulation::evaluate_rates_with() {
             sy -= G.y();
             sz -= G.z();
           }
-          const Vec3 pressure_push = (2.0 * pi / rhoi) * G;
-          Vec3 push = difference ? Vec3::Zero() : pressure_push;
+          // The wall's share of the sum-form pressure push and its repulsion; the fluid takes no pressure push
+          // under tension control, the traction below takes both whichever form moves the fluid.
+          Vec3 push = (2.0 * pi / rhoi) * G;
+          Vec3 felt = difference ? Vec3::Zero() : push;
           if (k == near && near_d < r0) {
             // Bounded: a particle already inside the solid gets the full push, not an explosive one, and
             // the stability guard reports it.
             const double s = std::min(1.0, (r0 - near_d) / r0);
-            push += rep_scale * s * s * near_n;
+            const Vec3 repulsion = rep_scale * s * s * near_n;
+            push += repulsion;
+            felt += repulsion;
           }
           const double cvis = eta2 / rhoi * gv;
-          const Vec3 a = push - cvis * dv;
+          const Vec3 a = felt - cvis * dv;
           ax += a.x();
           ay += a.y();
           az += a.z();
@@ -201,7 +205,7 @@ void Simulation::evaluate_rates_with() {
           const auto& nq = pn[k];
           const Vec3 dv_rigid = dv - nq.distance * spin[w].cross(nq.normal);
           const Vec3 f_bg = (-2.0 * m * p_bg / rhoi) * G, f_visc = (m * cvis) * dv_rigid;
-          const Vec3 f = -m * (difference ? push + pressure_push : push) + f_visc;
+          const Vec3 f = -m * push + f_visc;
           const Vec3 lever = xv - nq.distance * nq.normal - axis_point[w];
           acc[0] += f.x();
           acc[1] += f.y();
