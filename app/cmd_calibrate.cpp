@@ -60,17 +60,24 @@ class CalibrateCommand : public Command {
                    "Dynamic viscosity eta [Pa s] of the runs (the thesis' 0.1 gives Re_E = n D^2 rho/eta = 6.65 on "
                    "NANO16; keep Re_E <= 10, creeping flow, on a larger bore)")
         ->check(CLI::PositiveNumber);
+    sub.add_option("--numerics", numerics_,
+                   "The settings an option not given takes: library, the NANO16 library's (p_bg 0 with tensile "
+                   "control and shifting 1, free volume held, delta-SPH 0.1, guard 0.25, tol-abs-vstar 1e-3, a "
+                   "conveying element's characteristic runs spun up 2 rev within a limit of 3); thesis, §3.3's "
+                   "(Table 3.2 p_bg, plain continuity, none of those)")
+        ->check(CLI::IsMember({"library", "thesis"}))
+        ->capture_default_str();
     sub.add_option("--pbg-Pa", pbg_, "Background pressure p_bg [Pa] (<0: thesis Table 3.2 value)");
     sub.add_option("--element-pbg-Pa", element_pbg_,
                    "Background pressure of one element, ID=PA (repeatable), e.g. K60=5000");
-    sub.add_flag("--hold-free-volume", hold_free_volume_,
+    sub.add_flag("--hold-free-volume,!--no-hold-free-volume", hold_free_volume_,
                  "Particle mass rho0 V_free / N and sum m/rho held at V_free, so that the mean density stays rho0 (a run input)");
     sub.add_option("--repulsion-r0-over-dx", repulsion_r0_, "Range of the wall repulsion / dx")
         ->check(CLI::Range(0.0, 1.0));
     sub.add_option("--density-diffusion", diffusion_, "Density diffusion delta of delta-SPH (Molteni & Colagrossi 2009; 0: plain continuity, as the thesis)" " (a run input)")
         ->check(CLI::Range(0.0, 1.0));
     sub.add_option("--shifting", shifting_, std::string(kShiftingHelp) + " (a run input)")->check(CLI::Range(0.0, 10.0));
-    sub.add_flag("--tensile-control", tensile_control_, std::string(kTensileControlHelp) + " (a run input)");
+    sub.add_flag("--tensile-control,!--no-tensile-control", tensile_control_, std::string(kTensileControlHelp) + " (a run input)");
     sub.add_option("--element-repulsion-r0-over-dx", element_r0_,
                    "Range of the wall repulsion / dx of one element, ID=R (repeatable), e.g. K60=0.125");
     sub.add_option("--max-density-deviation", max_density_deviation_,
@@ -120,10 +127,9 @@ class CalibrateCommand : public Command {
                    "Revolutions of a mixing run before its tracers are set (later, up to twice this, while the flow "
                    "has not converged)")
         ->check(CLI::NonNegativeNumber);
-    sub.add_flag("--quick", quick_, "Coarse and loose, for trying things: the NANO16 library's numerics (dx 0.4 mm, "
-                                    "p_bg 0 with tensile control and shifting 1, free volume held, delta-SPH 0.1, guard 0.25, "
-                                    "tol-abs-vstar 1e-3), tol 0.1, "
-                                    "0.5 rev, 3 points, 1 mixing rev; writes under out/, never the shipped library");
+    sub.add_flag("--quick", quick_, "Coarse and loose, for trying things: the library's numerics at dx 0.4 mm without "
+                                    "the spin-up, tol 0.1, 0.5 rev, 3 points, 1 mixing rev; writes under out/, never "
+                                    "the shipped library");
     sub.add_flag("--cached-only", cached_only_,
                  "Fit and write from the run cache alone: an element whose plan needs a run that is not cached fails "
                  "(nothing is simulated)");
@@ -136,6 +142,7 @@ class CalibrateCommand : public Command {
     ensure_mpi();
     // Each rank runs whole element simulations of its own (calib/campaign.hpp).
     if (mpi_size() > 1) set_solver_communicator(MPI_COMM_SELF);
+    apply_numerics();
     apply_quick();
     const fs::path root = config::config_root();
     const auto catalog = calib::machine_catalog(root, machine_);
@@ -169,6 +176,7 @@ class CalibrateCommand : public Command {
     const auto mixing_rev_of = per_element(element_mixing_rev_, "--element-mixing-rev", "R");
     const auto spin_up_of = per_element(element_spin_up_rev_, "--element-spin-up-rev", "REV", true);
     const auto max_rev_of = per_element(element_max_rev_, "--element-max-rev", "REV");
+    json element_runs = json::object();  // each element's characteristic runs' spin-up and limit, for run.json
     const auto optional_of = [](const std::map<std::string, double>& of, const std::string& id) {
       return of.count(id) ? std::optional<double>(of.at(id)) : std::nullopt;
     };
@@ -197,15 +205,17 @@ class CalibrateCommand : public Command {
                        points_of.count(id) ? static_cast<int>(points_of.at(id)) : 0,
                        extra_of.count(id) ? static_cast<int>(extra_of.at(id)) : -1, !cached_only_});
       configs.push_back(read_json(config::resolve(ref, "elements")));
-      const double spin_up = spin_up_of.count(id) ? spin_up_of.at(id) : control_.spin_up_revolutions;
-      const double limit = max_rev_of.count(id) ? max_rev_of.at(id) : max_rev_;
+      const double spin_up = spin_up_of.count(id)  ? spin_up_of.at(id)
+                             : spin_up_by_type_     ? library_spin_up(e.type)
+                                                    : control_.spin_up_revolutions;
+      const double limit = max_rev_of.count(id) ? max_rev_of.at(id) : characteristic_limit(spin_up);
       if (spin_up > 0.0 && spin_up >= limit)
         throw InputError(fmt::format("{}: a spin-up of {:g} rev (--spin-up-rev, --element-spin-up-rev) is not below "
                                      "its revolution limit of {:g} (--max-rev, --element-max-rev): its runs would end "
                                      "before averaging anything",
                                      id, spin_up, limit));
-      setups.push_back({ref, std::move(g), o, optional_of(mixing_rev_of, id), optional_of(spin_up_of, id),
-                        optional_of(max_rev_of, id)});
+      element_runs[id] = {{"spin_up_rev", spin_up}, {"max_rev", limit}};
+      setups.push_back({ref, std::move(g), o, optional_of(mixing_rev_of, id), spin_up, limit});
     }
     for (const auto& [option, of] : {std::pair{"--element-dx-mm", &dx_of}, {"--element-repulsion-r0-over-dx", &r0_of},
                                      {"--element-pbg-Pa", &pbg_of}, {"--element-points", &points_of},
@@ -305,7 +315,7 @@ class CalibrateCommand : public Command {
     }
     folder.finish({{"machine", machine_}, {"elements", sel.library}, {"simulated", sel.simulate},
                    {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
-                   {"sound_speed_m_s", sound_speed_}, {"viscosity_Pa_s", viscosity_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"shifting_over_tip_speed", shifting_}, {"tensile_instability_control", tensile_control_}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"spin_up_rev", control_.spin_up_revolutions}, {"points", points_}, {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
+                   {"sound_speed_m_s", sound_speed_}, {"viscosity_Pa_s", viscosity_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"shifting_over_tip_speed", shifting_}, {"tensile_instability_control", tensile_control_}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"numerics", numerics_}, {"spin_up_rev", control_.spin_up_revolutions}, {"characteristic_runs", element_runs}, {"points", points_}, {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
                    {"overshoot", overshoot_}, {"extra_points", extra_points_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_}, {"element_mixing_rev", element_mixing_rev_}, {"element_spin_up_rev", element_spin_up_rev_}, {"element_max_rev", element_max_rev_},
                    {"tracer_start_rev", tracer_start_rev_}, {"box_mm", box_mm_}, {"quick", quick_},
                    {"dt_factor", dt_factor_}, {"cell_length_mm", cell_mm_},
@@ -334,20 +344,40 @@ class CalibrateCommand : public Command {
     return f == calib::Failure::unstable ? kExitUnstable : f == calib::Failure::input ? kExitInputError : 1;
   }
 
-  // --quick is the NANO16 library's numerics (p_bg 0 with tensile control and shifting, which the exact flows hold
-  // under, README "How P* is measured") at its dx = 0.4 mm, loose and short: the cheapest spacing that every NANO16
-  // element has run with. README "Benchmarks" gives what it costs against the library's runs and a finer dx.
-  void apply_quick() {
-    if (!quick_) return;
-    const auto unset = [this](const char* name) { return sub_->get_option(name)->count() == 0; };
-    if (unset("--dx-mm")) dx_mm_ = 0.4;
+  // The NANO16 library's numerics (README "Status"): without p_bg, which spoils the flow at the thesis' value (README
+  // "How P* is measured"), the tension held by the tensile control and shifting instead, and a conveying element's
+  // characteristic runs averaged after a spin-up, since its V* and P* drift for two revolutions while the clearances
+  // rearrange; a kneading block's hardly drift, so it gets none. `--numerics thesis` keeps the element run's own
+  // defaults (thesis §3.3), with which the documented p_bg studies and the MICRO27 library ran.
+  static constexpr double kLibrarySpinUpRev = 2.0;
+  bool unset(const char* option) const { return sub_->get_option(option)->count() == 0; }
+  void apply_numerics() {
+    spin_up_by_type_ = numerics_ == "library" && unset("--spin-up-rev") && !quick_;
+    limit_follows_spin_up_ = unset("--max-rev");
+    if (numerics_ != "library") return;
     if (unset("--pbg-Pa")) pbg_ = 0.0;
+    if (unset("--tensile-control")) tensile_control_ = true;
     if (unset("--shifting")) shifting_ = 1.0;
-    tensile_control_ = true;
-    hold_free_volume_ = true;
+    if (unset("--hold-free-volume")) hold_free_volume_ = true;
     if (unset("--density-diffusion")) diffusion_ = 0.1;
     if (unset("--max-density-deviation")) max_density_deviation_ = 0.25;
     if (unset("--tol-abs-vstar")) tol_abs_vstar_ = 1e-3;
+  }
+  static double library_spin_up(geometry::ElementType type) {
+    return type == geometry::ElementType::conveying ? kLibrarySpinUpRev : 0.0;
+  }
+  // A characteristic run's revolution limit: --max-rev, or, where it is not given, one revolution past the spin-up
+  // when that is more, so that a spun-up run has a window to average.
+  double characteristic_limit(double spin_up) const {
+    return limit_follows_spin_up_ ? std::max(max_rev_, spin_up > 0.0 ? spin_up + 1.0 : 0.0) : max_rev_;
+  }
+
+  // --quick is the library's numerics at its dx = 0.4 mm, loose and short and without the spin-up: the cheapest
+  // spacing that every NANO16 element has run with. README "Benchmarks" gives what it costs against the library's
+  // runs and a finer dx.
+  void apply_quick() {
+    if (!quick_) return;
+    if (unset("--dx-mm")) dx_mm_ = 0.4;
     if (unset("--tol")) tol_ = 0.1;
     if (unset("--max-rev")) max_rev_ = 0.5;
     if (unset("--points")) points_ = 3;
@@ -389,7 +419,7 @@ class CalibrateCommand : public Command {
   std::string machine_, cache_, output_, plots_;
   std::vector<std::string> elements_, element_dx_, element_r0_, element_pbg_, element_points_, element_extra_points_,
       element_mixing_rev_, element_spin_up_rev_, element_max_rev_;
-  // The defaults are the element run's own (thesis §3.3.3).
+  // The element run's own defaults (thesis §3.3.3); apply_numerics replaces those of the library's numerics.
   double dx_mm_ = sph::ElementRunOptions{}.dx * 1e3, sound_speed_ = sph::ElementRunOptions{}.sound_speed,
          viscosity_ = sph::ElementRunOptions{}.viscosity;
   double repulsion_r0_ = sph::ElementRunOptions{}.repulsion_r0_over_dx;
@@ -412,7 +442,9 @@ class CalibrateCommand : public Command {
   double overshoot_ = calib::PlanRule{}.overshoot;
   int extra_points_ = calib::PlanRule{}.extra_points;
   bool mixing_ = false, quick_ = false, partial_ = false, check_mirror_ = false, cached_only_ = false;
-  CLI::App* sub_ = nullptr;  // to tell the options given from the defaults (--quick)
+  std::string numerics_ = "library";
+  bool spin_up_by_type_ = false, limit_follows_spin_up_ = false;  // set by apply_numerics
+  CLI::App* sub_ = nullptr;  // to tell the options given from the defaults (--numerics, --quick)
 };
 
 }  // namespace

@@ -5,8 +5,9 @@
 # leaving a gap.
 
 # The shipped NANO16 library's numerics (README "Status"; without p_bg since sitting 18, when the exact flows were
-# found to fail with the p_bg of the library before).
-ELEMENT_LIBRARY_NUMERICS="--pbg-Pa 0 --tensile-control --shifting 1 --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25"
+# found to fail with the p_bg of the library before), spelled out so that the front does not move with calibrate's
+# defaults; without the spin-up of sitting 20, which these fronts and sweeps predate (README "Benchmarks").
+ELEMENT_LIBRARY_NUMERICS="--pbg-Pa 0 --tensile-control --shifting 1 --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25 --spin-up-rev 0"
 
 # Spacings of the C15 front, the finest first (it is the reference). 0.25, 0.4 and 0.6 mm are in the shipped cache
 # with these numerics (0.25 mm: 482 s on 2 threads); the thesis' 0.15 mm took 134 min with the former numerics
@@ -112,7 +113,7 @@ window 4 tau|--window-tau 4
 steady after 20 tau|--min-tau 20
 warm start from the last point (idea 5)|fresh: --warm-start
 calibrate --quick|plain: --quick
-the former library's numerics: p_bg 5000 Pa without tensile control or shifting|plain: --dx-mm 0.4 --pbg-Pa 5000 --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25 --tol-abs-vstar 1e-3 --points 3 --extra-points 0
+the former library's numerics: p_bg 5000 Pa without tensile control or shifting|plain: --numerics thesis --dx-mm 0.4 --pbg-Pa 5000 --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25 --tol-abs-vstar 1e-3 --points 3 --extra-points 0
 EOF
 }
 

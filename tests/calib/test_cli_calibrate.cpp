@@ -56,7 +56,7 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
        "--element-spin-up-rev \"C15=-1\": expected ID=REV with a non-negative REV"},
       {"--elements C15 --element-max-rev C15=0", "--element-max-rev \"C15=0\": expected ID=REV with a positive REV"},
       {"--elements C15 --element-max-rev K30=2", "--element-max-rev K30: the element is not simulated"},
-      {"--elements C15 --spin-up-rev 2", "C15: a spin-up of 2 rev (--spin-up-rev, --element-spin-up-rev) is not below "
+      {"--elements C15 --spin-up-rev 2 --max-rev 2", "C15: a spin-up of 2 rev (--spin-up-rev, --element-spin-up-rev) is not below "
                                          "its revolution limit of 2"},
   };
   for (const auto& [args, message] : refused) {
@@ -89,6 +89,56 @@ TEST(CalibCli, QuickIsTheLibrarysNumericsAtACoarseSpacingAndAGivenOptionWins) {
   EXPECT_EQ(in.at("density_diffusion_delta").get<double>(), 0.1);
   EXPECT_EQ(in.at("max_density_deviation").get<double>(), 0.25);
   EXPECT_EQ(in.at("tol").get<double>(), 0.1);
+  EXPECT_EQ(in.at("characteristic_runs").at("C15").at("spin_up_rev").get<double>(), 0.0);  // quick spins nothing up
+  EXPECT_EQ(in.at("characteristic_runs").at("C15").at("max_rev").get<double>(), 0.5);
+}
+
+namespace {
+// The settings of a campaign with nothing cached (--cached-only fails at the first point; run.json still records
+// what the campaign ran with).
+nlohmann::json campaign_inputs(const std::string& args) {
+  TempDir tmp;
+  const auto r = run_tsesim("-q calibrate --machine nano16 --cached-only --cache " + (tmp.path() / "runs").string() +
+                            " " + args + " -o " + tmp.path().string());
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+  std::ifstream is(tmp.path() / "run.json");
+  return nlohmann::json::parse(is).at("inputs");
+}
+}  // namespace
+
+TEST(CalibCli, TheDefaultsAreTheLibrarysNumericsAndNumericsThesisKeepsTheElementRunsOwn) {
+  const auto lib = campaign_inputs("--elements C15,K30");
+  EXPECT_EQ(lib.at("numerics"), "library");
+  EXPECT_EQ(lib.at("pbg_Pa").get<double>(), 0.0);
+  EXPECT_TRUE(lib.at("tensile_instability_control").get<bool>());
+  EXPECT_EQ(lib.at("shifting_over_tip_speed").get<double>(), 1.0);
+  EXPECT_TRUE(lib.at("hold_free_volume").get<bool>());
+  EXPECT_EQ(lib.at("density_diffusion_delta").get<double>(), 0.1);
+  EXPECT_EQ(lib.at("max_density_deviation").get<double>(), 0.25);
+  EXPECT_EQ(lib.at("tol_abs_vstar").get<double>(), 1e-3);
+  // A conveying element spins up 2 rev within a limit one revolution past it; a kneading block, whose V* and P*
+  // hardly drift, keeps the campaign's limit and no spin-up.
+  EXPECT_EQ(lib.at("characteristic_runs").at("C15").at("spin_up_rev").get<double>(), 2.0);
+  EXPECT_EQ(lib.at("characteristic_runs").at("C15").at("max_rev").get<double>(), 3.0);
+  EXPECT_EQ(lib.at("characteristic_runs").at("K30").at("spin_up_rev").get<double>(), 0.0);
+  EXPECT_EQ(lib.at("characteristic_runs").at("K30").at("max_rev").get<double>(), 2.0);
+  EXPECT_EQ(lib.at("dx_mm").get<double>(), 0.15);  // the thesis' spacing either way
+
+  // A given option wins over the preset: an explicit limit holds, and a spin-up given applies to every element.
+  const auto given = campaign_inputs("--elements C15,K30 --dx-mm 0.6 --no-tensile-control --shifting 0 --spin-up-rev 1 --max-rev 4");
+  EXPECT_FALSE(given.at("tensile_instability_control").get<bool>());
+  EXPECT_EQ(given.at("shifting_over_tip_speed").get<double>(), 0.0);
+  EXPECT_EQ(given.at("characteristic_runs").at("K30").at("spin_up_rev").get<double>(), 1.0);
+  EXPECT_EQ(given.at("characteristic_runs").at("C15").at("max_rev").get<double>(), 4.0);
+
+  const auto thesis = campaign_inputs("--elements C15 --dx-mm 0.6 --numerics thesis");
+  EXPECT_LT(thesis.at("pbg_Pa").get<double>(), 0.0);  // Table 3.2's value of each element
+  EXPECT_FALSE(thesis.at("tensile_instability_control").get<bool>());
+  EXPECT_EQ(thesis.at("shifting_over_tip_speed").get<double>(), 0.0);
+  EXPECT_FALSE(thesis.at("hold_free_volume").get<bool>());
+  EXPECT_EQ(thesis.at("density_diffusion_delta").get<double>(), 0.0);
+  EXPECT_EQ(thesis.at("characteristic_runs").at("C15").at("spin_up_rev").get<double>(), 0.0);
+  EXPECT_EQ(thesis.at("characteristic_runs").at("C15").at("max_rev").get<double>(), 2.0);
 }
 
 TEST(CalibCli, LibraryCommandPrintsTheTableAndTheTrendChecks) {
