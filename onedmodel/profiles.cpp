@@ -9,15 +9,25 @@ namespace tsesim::oned {
 
 namespace {
 
-std::vector<std::string> mixing_kinds(const Screw& screw, std::vector<std::string>& skipped) {
-  std::set<std::string> all;
+// The kinds of rate that the SPH mixing runs measure (configs/library/SCHEMA.md): a screw none of whose elements has
+// one is still told which it lacks.
+constexpr const char* kTracerKinds[] = {"k_axial", "k_cross", "k_quarter"};
+
+std::vector<std::string> mixing_kinds(const Screw& screw, std::vector<MixingGap>& skipped) {
+  std::set<std::string> all(std::begin(kTracerKinds), std::end(kTracerKinds));
   for (const auto& e : screw.elements)
     for (const auto& [k, v] : e.spec.mixing) all.insert(k);
   std::vector<std::string> kinds;
   for (const auto& k : all) {
-    const bool everywhere = std::all_of(screw.elements.begin(), screw.elements.end(),
-                                        [&](const PlacedElement& e) { return e.spec.mixing.count(k) > 0; });
-    (everywhere ? kinds : skipped).push_back(k);
+    MixingGap gap{k, {}};
+    for (const auto& e : screw.elements)
+      if (!e.spec.mixing.count(k) &&
+          std::find(gap.lacking.begin(), gap.lacking.end(), e.spec.name) == gap.lacking.end())
+        gap.lacking.push_back(e.spec.name);
+    if (gap.lacking.empty())
+      kinds.push_back(k);
+    else
+      skipped.push_back(std::move(gap));
   }
   return kinds;
 }

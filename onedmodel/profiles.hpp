@@ -17,6 +17,12 @@ struct MixingProfile {
   std::vector<double> segregation;  // per cell, at the cell's downstream end
 };
 
+// A kind of mixing rate that the profiles leave out, and the elements of the screw (each named once) that lack it.
+struct MixingGap {
+  std::string kind;
+  std::vector<std::string> lacking;
+};
+
 struct SteadyProfiles {
   std::vector<double> fill, pressure_Pa, throughput_m3_s, power_W_per_m;
   double throughput_kg_s = 0.0;
@@ -29,7 +35,7 @@ struct SteadyProfiles {
   std::vector<double> filled_length_m;  // per element: its full cells (f > 1) and the front of a filled zone
   std::vector<double> power_per_element_W;
   std::vector<MixingProfile> mixing;
-  std::vector<std::string> mixing_skipped;  // kinds some element lacks
+  std::vector<MixingGap> mixing_skipped;  // kinds some element lacks
 };
 
 // Power per length: a full cell at its local V* from P* = B2 (1 - V*/B1) (or B0); a partially filled one

@@ -61,6 +61,8 @@ json summary_json(const RunOutcome& r) {
   json mixing = json::object();
   for (const auto& m : p.mixing)
     mixing[m.kind] = {{"segregation_at_die", m.segregation.back()}, {"mixedness_at_die", 1.0 - m.segregation.back()}};
+  json mixing_not_computed = json::object();  // kind -> the elements that lack it
+  for (const auto& g : p.mixing_skipped) mixing_not_computed[g.kind] = g.lacking;
   json analytic = json::array();
   for (std::size_t e = 0; e < screw.elements.size(); ++e) {
     const auto& s = r.analysis.elements[e];
@@ -105,7 +107,7 @@ json summary_json(const RunOutcome& r) {
         {"std_s", std::sqrt(std::max(r.rtd.variance_s2, 0.0))},
         {"holdup_over_throughput_s", p.mean_residence_s}}},
       {"mixing", mixing},
-      {"mixing_not_computed", p.mixing_skipped},
+      {"mixing_not_computed", mixing_not_computed},
       // Pressures and filled lengths in closed form (exact for the model), beside the integrated cells.
       {"per_element", analytic},
   };

@@ -20,9 +20,10 @@ struct Run {
   SimulationResult result;
 };
 
-std::unique_ptr<Run> run(const std::vector<std::string>& names, double feed_kg_h, const Die& die) {
+std::unique_ptr<Run> run(const std::vector<std::string>& names, double feed_kg_h, const Die& die,
+                         const ElementLibrary& library = test::test_library()) {
   auto r = std::make_unique<Run>();
-  r->screw = build_screw(names, test::test_library(), Numerics{}.cell_length_m);
+  r->screw = build_screw(names, library, Numerics{}.cell_length_m);
   r->sim = std::make_unique<ProcessSimulation>(r->screw, test::melt(), die, Numerics{});
   r->result = r->sim->run({{{feed_kg_h / 3600.0, kSpeed}}});
   return r;
@@ -127,6 +128,29 @@ TEST(SteadyState, MixednessFollowsRevolutionsInEachElement) {
     const double k = test::test_library().find("C20")->mixing.at(mix.kind);
     EXPECT_NEAR(mix.segregation.back(), std::exp(-k * kSpeed * prof.mean_residence_s), 1e-12) << mix.kind;
   }
+}
+
+TEST(SteadyState, AKindOfMixingRateSomeElementLacksIsLeftOutNamingThoseElements) {
+  // The test library has k_axial and k_cross for every element and no k_quarter: the profiles leave k_quarter
+  // out and name each element of the screw once; a screw with an element that lacks k_cross loses that too.
+  const auto r = run(zoned_screw(), 0.5, test::constant_die(1.27e10));
+  const auto prof = evaluate_profiles(r->sim->model(), r->result.fill);
+  ASSERT_EQ(prof.mixing.size(), 2u);
+  ASSERT_EQ(prof.mixing_skipped.size(), 1u);
+  EXPECT_EQ(prof.mixing_skipped[0].kind, "k_quarter");
+  EXPECT_EQ(prof.mixing_skipped[0].lacking,
+            (std::vector<std::string>{"C20", "C15", "K30", "K60", "C15-LH", "C10"}));
+
+  auto lib = test::test_library();
+  for (auto& e : lib.elements)
+    if (e.name == "K30") e.mixing.erase("k_cross");
+  const auto partial = run(zoned_screw(), 0.5, test::constant_die(1.27e10), lib);
+  const auto p2 = evaluate_profiles(partial->sim->model(), partial->result.fill);
+  ASSERT_EQ(p2.mixing.size(), 1u);
+  EXPECT_EQ(p2.mixing[0].kind, "k_axial");
+  ASSERT_EQ(p2.mixing_skipped.size(), 2u);
+  EXPECT_EQ(p2.mixing_skipped[0].kind, "k_cross");
+  EXPECT_EQ(p2.mixing_skipped[0].lacking, std::vector<std::string>{"K30"});
 }
 
 TEST(SteadyState, StarvedPowerIsFillTimesFreeConveyingPower) {
