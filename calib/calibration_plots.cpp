@@ -71,20 +71,24 @@ void write_mixing_plot(RunFolder& folder, const std::vector<const CalibratedElem
   bool any = false;
   for (const auto* e : shown) {
     std::string row;
-    bool short_term = false, has = false;
+    bool short_term = false, unresolved = false, has = false;
     for (const char* kind : sph::kTracerKinds) {
-      // The long-term rate where the run reached it, else its last (short-term) rate, marked on the label.
+      // The long-term rate where the run resolved it, else its last (short-term) or unresolved rate, marked on
+      // the label.
       std::string key = fmt::format("k_{}", kind);
       if (!e->mixing.contains(key) && e->mixing.contains(key + "_short_term")) {
         key += "_short_term";
         short_term = true;
+      } else if (!e->mixing.contains(key) && e->mixing.contains(key + "_unresolved")) {
+        key += "_unresolved";
+        unresolved = true;
       }
       has = has || e->mixing.contains(key);
       row += fmt::format(",{},{}", cell(value_or_nan(e->mixing, key.c_str())),
                          cell(value_or_nan(e->mixing, (key + "_stderr").c_str())));
     }
     // Only elements with a rate: gnuplot's histogram ends at a row of missing values.
-    if (has) csv += e->name + (short_term ? "*" : "") + row + "\n";
+    if (has) csv += e->name + (short_term ? "*" : "") + (unresolved ? "+" : "") + row + "\n";
     any = any || has;
   }
   if (!any) return;
@@ -94,7 +98,8 @@ void write_mixing_plot(RunFolder& folder, const std::vector<const CalibratedElem
               "set style data histograms\nset style histogram errorbars gap 2 lw 1\nset style fill solid 0.6 border -1\n"
               "set yrange [0:*]\nset ylabel 'segregation rate k (1/rev)'\n"
               "set title \"distributive mixing: S = S0 exp(-k N), last segment of the decay fit\\n"
-              "* the run ended before long-term mixing: its last, short-term rate\"\n"
+              "* the run ended before long-term mixing: its last, short-term rate; "
+              "+ a long-term rate within two standard errors of zero\"\n"
               "plot 'mixing_rates.csv' u 2:3:xtic(1) t 'axial', '' u 4:5 t 'cross', '' u 6:7 t 'quarter'\n");
 }
 

@@ -62,13 +62,24 @@ nlohmann::json mixing_rates(const nlohmann::json& mixing_summary, std::string& n
     // Long-term mixing is the slower decay after the short-term phases (thesis §4.2): a last segment that is
     // not slower than the one before it, or the only one, is a tracer front still passing.
     const bool long_term = segments.size() >= 2 && rate < number_or_nan(segments[segments.size() - 2], "k");
-    const std::string key = fmt::format("k_{}{}", kind, long_term ? "" : "_short_term");
+    // A long-term rate within two standard errors of zero is a level, not a rate: at the coarse spacings the
+    // tracer mixes down to S a little above the random-mixture floor of the boxes (~1/sqrt(9)), and what is left
+    // is the boxes' noise (the same two standard errors as a power line's slope, characteristic_fit.hpp).
+    const double err = number_or_nan(segments.back(), "k_stderr");
+    const bool resolved = !(rate - 2.0 * err <= 0.0);
+    const std::string key = fmt::format("k_{}{}", kind, !long_term ? "_short_term" : resolved ? "" : "_unresolved");
     if (!long_term)
       note(fmt::format("k_{}: the run ended before long-term mixing (its last rate is not below the one before), "
                        "so only k_{}_short_term, the last rate, which the 1-D model does not use.",
                        kind, kind));
+    else if (!resolved) {
+      const auto& seg = mixing_summary.at(kind).value("segregation", nlohmann::json::object());
+      note(fmt::format("k_{}: the long-term rate {:.3g} ± {:.2g} is within two standard errors of zero (S ends at "
+                       "{:.3g}, the random-mixture floor of these boxes is {:.3g}): not resolved, kept as "
+                       "k_{}_unresolved, which the 1-D model does not use.",
+                       kind, rate, err, number_or_nan(seg, "S"), number_or_nan(seg, "S_random_mixture"), kind));
+    }
     k[key] = rate;
-    const double err = number_or_nan(segments.back(), "k_stderr");
     if (std::isfinite(err)) k[key + "_stderr"] = err;
   }
   return k;

@@ -90,8 +90,9 @@ ElementSpec read_element(const Node& n) {
       const auto ends_with = [&](std::string_view tail) {
         return key.size() > tail.size() && key.compare(key.size() - tail.size(), tail.size(), tail) == 0;
       };
-      // A short-term rate (a run that ended before long-term mixing) is documentation: no kind of its own.
-      if (ends_with("_stderr") || ends_with("_short_term"))
+      // A short-term rate (a run that ended before long-term mixing) and an unresolved one (within its errors of
+      // zero) are documentation: no kind of their own.
+      if (ends_with("_stderr") || ends_with("_short_term") || ends_with("_unresolved"))
         mix->number(key, Range::non_negative());
       else if (key.rfind("k_", 0) == 0)
         e.mixing[key] = mix->number(key, Range::non_negative());

@@ -193,6 +193,24 @@ TEST(CalibLibraryWriter, ALastRateThatIsNotSlowerIsShortTermAndNotForTheModel) {
   EXPECT_EQ(notes.find("k_quarter:"), std::string::npos) << notes;
 }
 
+TEST(CalibLibraryWriter, ALongTermRateWithinTwoStandardErrorsOfZeroIsUnresolvedAndNotForTheModel) {
+  // A tracer mixed down to the floor of its boxes: the decay slows to a level whose slope the boxes' noise hides.
+  json m = oracle_summary(Oracle{"C15", 0.09, 9000, 0.3, 3000}, 0.0, true)["mixing"];
+  m.erase("N");  // the run's own fit
+  m["axial"]["decay_fit"]["segments"][1]["k"] = 0.02;
+  m["axial"]["decay_fit"]["segments"][1]["k_stderr"] = 0.011;  // 1.8 standard errors above zero
+  m["cross"]["decay_fit"]["segments"][1]["k_stderr"] = 0.0247;  // 0.05 is 2.02 standard errors: resolved
+  std::string notes;
+  const auto k = mixing_rates(m, notes);
+  EXPECT_FALSE(k.contains("k_axial"));
+  EXPECT_DOUBLE_EQ(k["k_axial_unresolved"].get<double>(), 0.02);
+  EXPECT_DOUBLE_EQ(k["k_axial_unresolved_stderr"].get<double>(), 0.011);
+  EXPECT_TRUE(k.contains("k_cross")) << k.dump();
+  EXPECT_NE(notes.find("k_axial: the long-term rate 0.02 ± 0.011 is within two standard errors of zero"),
+            std::string::npos) << notes;
+  EXPECT_EQ(notes.find("k_cross:"), std::string::npos) << notes;
+}
+
 TEST(CalibLibraryWriter, PlotsShowTheSimulatedElementsWithTheirData) {
   TempDir tmp;
   const auto lib = nano16_library(tmp);

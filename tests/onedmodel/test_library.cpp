@@ -85,10 +85,13 @@ TEST(ElementLibrary, RejectsUnknownKeysAndWrongSchema) {
   expect_error_at(variant("\"flow_neutral\": true", "\"flow_neutral\": false"), "/elements/4/characteristic/A1");
 }
 
-TEST(ElementLibrary, AShortTermRateIsReadButIsNoMixingKind) {
+TEST(ElementLibrary, AShortTermOrUnresolvedRateIsReadButIsNoMixingKind) {
   // A run that ended before long-term mixing leaves k_<kind>_short_term: validated, and not a kind of its own.
   const auto lib = load_library(variant("\"k_cross\": 0.04,", "\"k_cross\": 0.04, \"k_quarter_short_term\": 0.2,"));
   EXPECT_EQ(lib.elements.front().mixing.count("k_quarter_short_term"), 0u);
+  const auto unresolved =
+      load_library(variant("\"k_cross\": 0.04,", "\"k_cross\": 0.04, \"k_quarter_unresolved\": 0.01,"));
+  EXPECT_EQ(unresolved.elements.front().mixing.count("k_quarter_unresolved"), 0u);
   EXPECT_EQ(lib.elements.front().mixing.count("k_cross"), 1u);
   expect_error_at(variant("\"k_cross\": 0.04,", "\"k_cross\": 0.04, \"k_quarter_short_term\": -0.2,"),
                   "/elements/0/mixing/k_quarter_short_term");
