@@ -14,6 +14,7 @@
 
 #include "app/command.hpp"
 #include "app/element_numerics_options.hpp"
+#include "app/numerics_preset.hpp"
 #include "calib/calibration_plots.hpp"
 #include "calib/element_point_runner.hpp"
 #include "calib/element_selection.hpp"
@@ -60,13 +61,7 @@ class CalibrateCommand : public Command {
                    "Dynamic viscosity eta [Pa s] of the runs (the thesis' 0.1 gives Re_E = n D^2 rho/eta = 6.65 on "
                    "NANO16; keep Re_E <= 10, creeping flow, on a larger bore)")
         ->check(CLI::PositiveNumber);
-    sub.add_option("--numerics", numerics_,
-                   "The settings an option not given takes: library, the NANO16 library's (p_bg 0 with tensile "
-                   "control and shifting 1, free volume held, delta-SPH 0.1, guard 0.25, tol-abs-vstar 1e-3, a "
-                   "conveying element's characteristic runs spun up 2 rev within a limit of 3); thesis, §3.3's "
-                   "(Table 3.2 p_bg, plain continuity, none of those)")
-        ->check(CLI::IsMember({"library", "thesis"}))
-        ->capture_default_str();
+    add_numerics_option(sub, numerics_);
     sub.add_option("--pbg-Pa", pbg_, "Background pressure p_bg [Pa] (<0: thesis Table 3.2 value)");
     sub.add_option("--element-pbg-Pa", element_pbg_,
                    "Background pressure of one element, ID=PA (repeatable), e.g. K60=5000");
@@ -206,7 +201,7 @@ class CalibrateCommand : public Command {
                        extra_of.count(id) ? static_cast<int>(extra_of.at(id)) : -1, !cached_only_});
       configs.push_back(read_json(config::resolve(ref, "elements")));
       const double spin_up = spin_up_of.count(id)  ? spin_up_of.at(id)
-                             : spin_up_by_type_     ? library_spin_up(e.type)
+                             : spin_up_by_type_     ? library_spin_up_rev(e.type)
                                                     : control_.spin_up_revolutions;
       const double limit = max_rev_of.count(id) ? max_rev_of.at(id) : characteristic_limit(spin_up);
       if (spin_up > 0.0 && spin_up >= limit)
@@ -344,32 +339,18 @@ class CalibrateCommand : public Command {
     return f == calib::Failure::unstable ? kExitUnstable : f == calib::Failure::input ? kExitInputError : 1;
   }
 
-  // The NANO16 library's numerics (README "Status"): without p_bg, which spoils the flow at the thesis' value (README
-  // "How P* is measured"), the tension held by the tensile control and shifting instead, and a conveying element's
-  // characteristic runs averaged after a spin-up, since its V* and P* drift for two revolutions while the clearances
-  // rearrange; a kneading block's hardly drift, so it gets none. `--numerics thesis` keeps the element run's own
-  // defaults (thesis §3.3), with which the documented p_bg studies and the MICRO27 library ran.
-  static constexpr double kLibrarySpinUpRev = 2.0;
+  // The library's numerics (app/numerics_preset.hpp) for the options not given; the spin-up goes by element type,
+  // unless --quick, which waits for no drift.
   bool unset(const char* option) const { return sub_->get_option(option)->count() == 0; }
   void apply_numerics() {
     spin_up_by_type_ = numerics_ == "library" && unset("--spin-up-rev") && !quick_;
     limit_follows_spin_up_ = unset("--max-rev");
-    if (numerics_ != "library") return;
-    if (unset("--pbg-Pa")) pbg_ = 0.0;
-    if (unset("--tensile-control")) tensile_control_ = true;
-    if (unset("--shifting")) shifting_ = 1.0;
-    if (unset("--hold-free-volume")) hold_free_volume_ = true;
-    if (unset("--density-diffusion")) diffusion_ = 0.1;
-    if (unset("--max-density-deviation")) max_density_deviation_ = 0.25;
-    if (unset("--tol-abs-vstar")) tol_abs_vstar_ = 1e-3;
+    if (numerics_ == "library")
+      apply_library_numerics(*sub_, {pbg_, tensile_control_, shifting_, hold_free_volume_, diffusion_,
+                                     max_density_deviation_, tol_abs_vstar_});
   }
-  static double library_spin_up(geometry::ElementType type) {
-    return type == geometry::ElementType::conveying ? kLibrarySpinUpRev : 0.0;
-  }
-  // A characteristic run's revolution limit: --max-rev, or, where it is not given, one revolution past the spin-up
-  // when that is more, so that a spun-up run has a window to average.
   double characteristic_limit(double spin_up) const {
-    return limit_follows_spin_up_ ? std::max(max_rev_, spin_up > 0.0 ? spin_up + 1.0 : 0.0) : max_rev_;
+    return limit_follows_spin_up_ ? limit_past_spin_up(max_rev_, spin_up) : max_rev_;
   }
 
   // --quick is the library's numerics at its dx = 0.4 mm, loose and short and without the spin-up: the cheapest

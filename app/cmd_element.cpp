@@ -11,6 +11,7 @@
 #include "app/command.hpp"
 #include "app/element_checkpoint_folder.hpp"
 #include "app/element_numerics_options.hpp"
+#include "app/numerics_preset.hpp"
 #include "common/errors.hpp"
 #include "common/output.hpp"
 #include "common/parallel.hpp"
@@ -83,6 +84,7 @@ class ParticleFrames {
 class ElementCommand : public Command {
  public:
   void configure(CLI::App& sub) override {
+    sub_ = &sub;
     sub.add_option("element", element_, "Element config: <machine>/<ID> (configs/elements) or a path")->required();
     sub.add_option("--fz", o_.fz, "Opposing specific body force f_z [m/s^2] (Delta p = L rho f_z)");
     sub.add_option("--speed-rpm", speed_rpm_, "Screw speed n [1/min]")->check(CLI::PositiveNumber);
@@ -92,6 +94,7 @@ class ElementCommand : public Command {
     sub.add_option("--dx-mm", dx_mm_, "Particle spacing [mm] (rounded so the cell holds whole spacings)")
         ->check(CLI::PositiveNumber);
     sub.add_option("--h-over-dx", o_.h_over_dx, "Smoothing length h / dx")->check(CLI::Range(1.0, 2.0));
+    add_numerics_option(sub, numerics_);
     sub.add_option("--pbg-Pa", o_.background_pressure, "Background pressure p_bg [Pa] (<0: thesis Table 3.2 value)");
     sub.add_option("--packing-steps", o_.packing_steps,
                    "Steps of packing the start against the walls at rest before the flow (0: none)")
@@ -100,7 +103,7 @@ class ElementCommand : public Command {
         ->check(CLI::PositiveNumber);
     sub.add_option("--start-density-ratio", o_.initial_density_ratio,
                    "rho_init/rho0 of a dense initial lattice (0: plain lattice at dx; <0: thesis Table 3.2 rho_0 / rho)");
-    sub.add_flag("--hold-free-volume", o_.hold_free_volume,
+    sub.add_flag("--hold-free-volume,!--no-hold-free-volume", o_.hold_free_volume,
                  "Plain lattice: particle mass rho0 V_free / N and sum m/rho held at V_free, so that the mean density stays rho0");
     add_element_numerics_options(sub, o_.dt_factor, cell_mm_, "the full element with --mixing", c_);
     sub.add_option("--dt-s", o_.fixed_dt, "Fixed time step [s] (0: from the limits)")->check(CLI::NonNegativeNumber);
@@ -120,7 +123,7 @@ class ElementCommand : public Command {
     sub.add_option("--density-diffusion", o_.density_diffusion_delta, "Density diffusion delta of delta-SPH (Molteni & Colagrossi 2009; 0: plain continuity, as the thesis)")
         ->check(CLI::Range(0.0, 1.0));
     sub.add_option("--shifting", o_.shifting_over_tip_speed, kShiftingHelp)->check(CLI::Range(0.0, 10.0));
-    sub.add_flag("--tensile-control", o_.tensile_instability_control, kTensileControlHelp);
+    sub.add_flag("--tensile-control,!--no-tensile-control", o_.tensile_instability_control, kTensileControlHelp);
     sub.add_option("--max-rev", c_.max_revolutions, "Revolutions at most (characteristic run)")->check(CLI::PositiveNumber);
     sub.add_option("--min-rev", c_.min_revolutions, "Revolutions at least before stopping on convergence")
         ->check(CLI::NonNegativeNumber);
@@ -156,6 +159,7 @@ class ElementCommand : public Command {
       throw InputError("--checkpoint-min: a resumed run cannot restore the ParaView frames of --vtp-every-rev; give one "
                        "of the two");
     const auto g = geometry::ElementGeometry::load(element_);
+    if (numerics_ == "library") apply_library_numerics(g.element().type);
     o_.speed_rps = speed_rpm_ / 60.0;
     o_.dx = dx_mm_ * 1e-3;
     o_.kernel = sph::kernel_from_name(kernel_);
@@ -224,7 +228,19 @@ class ElementCommand : public Command {
   }
 
  private:
-  std::string element_, kernel_ = "cubic_spline", out_;
+  // `tsesim element` keeps the thesis' settings by default, unlike `calibrate`: the documented single-run studies,
+  // the stability maps and the tests are stated in them.
+  void apply_library_numerics(geometry::ElementType type) {
+    app::apply_library_numerics(*sub_, {o_.background_pressure, o_.tensile_instability_control,
+                                        o_.shifting_over_tip_speed, o_.hold_free_volume, o_.density_diffusion_delta,
+                                        o_.max_density_deviation, c_.tolerance.absolute});
+    if (sub_->get_option("--spin-up-rev")->count() == 0) c_.spin_up_revolutions = library_spin_up_rev(type);
+    if (sub_->get_option("--max-rev")->count() == 0)
+      c_.max_revolutions = limit_past_spin_up(c_.max_revolutions, c_.spin_up_revolutions);
+  }
+
+  std::string element_, kernel_ = "cubic_spline", out_, numerics_ = "thesis";
+  CLI::App* sub_ = nullptr;
   sph::ElementRunOptions o_;
   sph::ElementRunControl c_;
   double speed_rpm_ = 150.0, dx_mm_ = 0.15, cell_mm_ = 0.0, box_mm_ = 0.5, vtp_every_rev_ = 0.0, checkpoint_min_ = 10.0;

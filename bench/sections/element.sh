@@ -8,6 +8,9 @@
 # found to fail with the p_bg of the library before), spelled out so that the front does not move with calibrate's
 # defaults; without the spin-up of sitting 20, which these fronts and sweeps predate (README "Benchmarks").
 ELEMENT_LIBRARY_NUMERICS="--pbg-Pa 0 --tensile-control --shifting 1 --hold-free-volume --density-diffusion 0.1 --max-density-deviation 0.25 --spin-up-rev 0"
+# The same with the spin-up, as the shipped library's C15 ran: one spin-up of 2 rev, the later points warm-started
+# from it, within a limit of 3 rev (calibrate's defaults since sitting 21, spelled out for the same reason).
+ELEMENT_SPUN_NUMERICS="${ELEMENT_LIBRARY_NUMERICS% --spin-up-rev 0} --spin-up-rev 2 --max-rev 3 --warm-start"
 
 # Spacings of the C15 front, the finest first (it is the reference). 0.25, 0.4 and 0.6 mm are in the shipped cache
 # with these numerics (0.25 mm: 482 s on 2 threads); the thesis' 0.15 mm took 134 min with the former numerics
@@ -15,13 +18,14 @@ ELEMENT_LIBRARY_NUMERICS="--pbg-Pa 0 --tensile-control --shifting 1 --hold-free-
 element_c15_spacings() { if [ "$MODE" = full ]; then echo "0.25 0.3 0.4 0.6"; else echo "0.25 0.4 0.6"; fi; }
 
 # The shipped library's run settings: the C15 plan with three points and no extras, written to DIR/lib_NAME.json;
-# further arguments change one setting (the sweeps). One thread unless ELEMENT_THREADS says.
+# further arguments change one setting (the sweeps). One thread unless ELEMENT_THREADS says; ELEMENT_NUMERICS
+# replaces the numerics (the spun-up front).
 element_c15_calibrate() {
   local dx=$1 dir=$2 name=$3 only=$4
   shift 4
   # shellcheck disable=SC2086 # $only is one flag or nothing, the numerics a list of options
   "$TSESIM" -q -j"${ELEMENT_THREADS:-1}" calibrate --machine nano16 --elements C15 --points 3 --extra-points 0 --dx-mm "$dx" \
-    $ELEMENT_LIBRARY_NUMERICS --tol-abs-vstar 1e-3 $only "$@" \
+    ${ELEMENT_NUMERICS:-$ELEMENT_LIBRARY_NUMERICS} --tol-abs-vstar 1e-3 $only "$@" \
     --cache "$dir/runs" --output "$dir/lib_$name.json" -o "$dir/cal_$name"
 }
 
@@ -44,55 +48,68 @@ element_errors() {
       printf "%s%.2f", s, m }' <<<"$2"
 }
 
+# The C15 front of one set of numerics: TAG names its files (element_c15TAG.csv, .png), NUMERICS are the options,
+# TITLE heads its table. A spacing whose runs are not cached is listed as not measured (the quick suite); errors
+# are against the finest spacing only, so a front without it has none. Sets FRONT_REFERENCE to "dx,line" of the
+# finest spacing, or to nothing.
 element_c15_front() {
-  local dir="$OUT/element_c15" csv="$OUT/element_c15.csv" dx only="" ref="" line rows=""
+  local tag=$1 numerics=$2 title=$3 dir="$OUT/element_c15$1" csv="$OUT/element_c15$1.csv" dx only="" ref="" line
+  local rows="" finest uncached=""
+  FRONT_REFERENCE=""
   rm -rf "$dir"
   mkdir -p "$dir/runs"
   cp -f "$REPO"/configs/library/runs/nano16/C15_*.json "$dir/runs/"
   [ "$MODE" = full ] || only=--cached-only
+  finest=$(element_c15_spacings | cut -d' ' -f1)
   for dx in $(element_c15_spacings); do
-    bench_note "element: C15 characteristic at dx = $dx mm${only:+ (cached runs only)}"
-    if ! element_c15_calibrate "$dx" "$dir" "$dx" "$only" >"$dir/.calibrate.log" 2>&1; then
-      record_failure "element: C15 at dx = $dx mm: calibrate failed: $(grep -m3 error "$dir/.calibrate.log" | tr '\n' ' ')"
+    bench_note "element: C15 characteristic at dx = $dx mm${tag:+ ($tag)}${only:+ (cached runs only)}"
+    if ! ELEMENT_NUMERICS=$numerics element_c15_calibrate "$dx" "$dir" "$dx" "$only" >"$dir/.calibrate.log" 2>&1; then
+      if [ -n "$only" ] && grep -q "only cached runs are used" "$dir/.calibrate.log"; then
+        uncached+="${uncached:+, }$dx mm"
+      else
+        record_failure "element: C15${tag:+ ($tag)} at dx = $dx mm: calibrate failed: $(grep -m3 error "$dir/.calibrate.log" | tr '\n' ' ')"
+      fi
       continue
     fi
     line=$(element_c15_line "$dir/lib_$dx.json")
-    if [ -z "$ref" ]; then ref=$line; ELEMENT_REFERENCE="$dx,$line"; fi
-    rows+="$dx,$line,$(element_errors "$ref" "$line")"$'\n'
+    if [ "$dx" = "$finest" ]; then ref=$line; FRONT_REFERENCE="$dx,$line"; fi
+    rows+="$dx,$line,$([ -n "$ref" ] && element_errors "$ref" "$line" || echo ',,,,')"$'\n'
   done
   rm -f "$dir/.calibrate.log"
   printf 'dx_mm,points,A1,A2,B1,B2,revolutions,wall_s,particle_steps,err_A1_pct,err_A2_pct,err_B1_pct,err_B2_pct,err_max_pct\n%s' \
     "$rows" | write_atomic "$csv"
-  {
-    gp_header element_c15
-    cat <<'GP'
-set title 'C15 characteristic: largest error of A1, A2, B1, B2 against the finest spacing'
+  if [ -n "$ref" ]; then
+    {
+      gp_header "element_c15$tag"
+      cat <<GP
+set title "C15 characteristic$tag: largest error of A1, A2, B1, B2 against the finest spacing"
 set xlabel 'particle-steps of the runs'
 set ylabel 'largest error [%]'
 set logscale x
-plot 'element_c15.csv' skip 1 using 9:14 with points pt 7 ps 1.5 notitle, \
-     '' skip 1 using 9:14:(sprintf('dx = %g mm', $1)) with labels offset 0,1.2 notitle
+plot 'element_c15$tag.csv' skip 1 using 9:14 with points pt 7 ps 1.5 notitle, \\
+     '' skip 1 using 9:14:(sprintf('dx = %g mm', \$1)) with labels offset 0,1.2 notitle
 GP
-  } | write_atomic "$OUT/element_c15.gp"
-  render_png "$OUT" element_c15
+    } | write_atomic "$OUT/element_c15$tag.gp"
+    render_png "$OUT" "element_c15$tag"
+  fi
   local how="the runs are those made for the library, and their wall times are theirs"
   [ -n "$only" ] || how="the runs a spacing lacks are made here"
   cat <<EOF
-## Element runs
+### $title
 
-### C15 characteristic against the finest affordable spacing
-
-\`tsesim calibrate --machine nano16 --elements C15 --points 3 --extra-points 0 --dx-mm DX\` with the shipped
-library's settings (\`$ELEMENT_LIBRARY_NUMERICS\`) on a copy of the shipped run cache${only:+ with
+\`tsesim calibrate --machine nano16 --elements C15 --points 3 --extra-points 0 --dx-mm DX\` with
+\`$numerics\` on a copy of the shipped run cache${only:+ with
 \`--cached-only\`}: $how (1 or 2 threads; the particle-steps do not depend on either, and the plots use them). A plan starts from every cached run of its
-spacing, so a spacing may fit more than three points. Errors are against the finest spacing,
-$(element_c15_spacings | cut -d' ' -f1) mm. Plot: \`element_c15.png\`.
+spacing, so a spacing may fit more than three points. Errors are against the finest spacing, $finest mm${ref:+. Plot: \`element_c15$tag.png\`}.
 
 | dx [mm] | points | A1 | A2 | B1 | B2 | revolutions | wall time [s] | particle-steps | A1 err [%] | A2 err [%] | B1 err [%] | B2 err [%] |
 | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
 EOF
   awk -F, 'NR > 1 { printf "| %s | %s | %.4g | %.4g | %.4g | %.4g | %.3g | %.0f | %.3g | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13 }' "$csv"
   echo
+  # shellcheck disable=SC2016 # the backquotes are Markdown
+  [ -z "$uncached" ] || printf 'Not in the cache, so not measured here (`--full` runs them): %s%s.\n\n' "$uncached" \
+    "$([ -n "$ref" ] || echo '; without the finest spacing no error is given')"
 }
 
 # One setting of the library's C15 plan changed at a time, at the library's spacing (DESIGN.md §7 ideas 1-4): the
@@ -254,7 +271,12 @@ EOF
 }
 
 section_element() {
-  element_c15_front
+  echo "## Element runs"
+  echo
+  element_c15_front "" "$ELEMENT_LIBRARY_NUMERICS" "C15 characteristic against the finest affordable spacing"
+  ELEMENT_REFERENCE=$FRONT_REFERENCE
+  element_c15_front _spun "$ELEMENT_SPUN_NUMERICS" \
+    "C15 characteristic with the spin-up, as the shipped library's runs, against the finest spacing"
   element_c15_sweeps
   element_step_costs
   cat <<'EOF'
@@ -263,7 +285,8 @@ section_element() {
 | benchmark of issue #9 | measured by | state |
 | --- | --- | --- |
 | Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | section headline (`--only headline`, or `--full`): `tsesim -j2 calibrate` with the library's settings and `--dx-mm 0.15` in an empty cache, timed end to end | its verdict there (not part of the quick suite); the front's reference is 0.25 mm, the finest spacing cached with the library's numerics |
-| Element sweeps of dx, c, time-step factor, cell length, averaging window | the two tables above | measured on C15 (dx at the library's settings, the rest at dx = 0.4 mm) |
+| Element sweeps of dx, c, time-step factor, cell length, averaging window | the front and the sweep table above | measured on C15 without the spin-up (dx at the library's settings, the rest at dx = 0.4 mm) |
+| The C15 front with the spin-up, as the library ran | the second front above | the spacings in the cache; its finest, 0.25 mm, is what `--full` runs (about 50 min on 2 threads) |
 | DESIGN.md §7 ideas 1-4 (smallest periodic cell, c, time-step factor, steady-state detection and window) | the sweep table above | on and off, or two settings each, on C15; the time step is a fixed factor on the limits, not adaptive |
 | DESIGN.md §7 idea 5 (warm start from a converged field) | the sweep table above (`--warm-start`) | on and off on C15; off by default, as it saves no steps there (README "Benchmarks") |
 | DESIGN.md §7 idea 6 (cell lists, sorting, OpenMP, MPI slabs; a skin to rebuild lists rarely) | `tsesim sph channel_3d_benchmark`; the step-cost table above | OpenMP and MPI in the throughput table above; the skin on and off in the step-cost table |

@@ -67,6 +67,32 @@ TEST(CliElementOutput, RunWritesTheAxialVelocitySectionAndNoParticleFiles) {
     EXPECT_EQ(name.find("tracer_"), std::string::npos) << name;  // a characteristic-only run has no tracers
   }
   EXPECT_EQ(names_in(parent), std::set<std::string>{"run"});
+  // Without --numerics, `tsesim element` keeps the thesis' settings: Table 3.2's p_bg, no tensile control.
+  const auto in = nlohmann::json::parse(read(out / "run.json")).at("inputs");
+  EXPECT_GT(in.at("background_pressure_Pa").get<double>(), 0.0);
+  EXPECT_FALSE(in.value("tensile_instability_control", false));  // the inputs leave out what is off
+  EXPECT_EQ(in.value("density_diffusion_delta", 0.0), 0.0);
+  fs::remove_all(parent);
+}
+
+TEST(CliElementOutput, NumericsLibraryGivesTheLibrarysSettingsWhereNoOptionIsGiven) {
+  const fs::path parent = fresh_parent(), out = parent / "run";
+  // The library's 2-rev spin-up of a conveying element leaves no window within the 0.0004 rev asked for.
+  const auto spun = tsesim::testing::run_tsesim("-q " + kTinyRun + " --numerics library -o " + out.string());
+  EXPECT_EQ(spun.code, 2) << spun.output;
+  EXPECT_NE(spun.output.find("a spin-up of 2 rev"), std::string::npos) << spun.output;
+  EXPECT_FALSE(fs::exists(out));
+
+  const auto r = tsesim::testing::run_tsesim("-q " + kTinyRun + " --numerics library --spin-up-rev 0 --shifting 0.5 -o " +
+                                             out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto in = nlohmann::json::parse(read(out / "run.json")).at("inputs");
+  EXPECT_EQ(in.at("background_pressure_Pa").get<double>(), 0.0);
+  EXPECT_TRUE(in.at("tensile_instability_control").get<bool>());
+  EXPECT_TRUE(in.at("hold_free_volume").get<bool>());
+  EXPECT_EQ(in.at("density_diffusion_delta").get<double>(), 0.1);
+  EXPECT_EQ(in.at("control").at("tolerance_absolute_V_star").get<double>(), 1e-3);
+  EXPECT_EQ(in.at("shifting_over_tip_speed").get<double>(), 0.5);  // an option given wins
   fs::remove_all(parent);
 }
 
