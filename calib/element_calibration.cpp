@@ -53,10 +53,14 @@ nlohmann::json mixing_rates(const nlohmann::json& mixing_summary, std::string& n
         series ? diag::decay_fit_json(sph::tracer_decay_fit(series->N, series->S, series->S_random)).at("segments")
                : mixing_summary.at(kind).at("decay_fit").at("segments");
     const double rate = segments.empty() ? std::nan("") : number_or_nan(segments.back(), "k");
-    if (!(rate >= 0.0)) {
+    const double err = segments.empty() ? std::nan("") : number_or_nan(segments.back(), "k_stderr");
+    // A negative rate within two standard errors of zero is a level like a small positive one (below); one
+    // beyond them is S rising, which no decay rate describes.
+    if (!(rate >= 0.0) && !(rate + 2.0 * err >= 0.0)) {
       note(fmt::format("k_{} left out: {}.", kind,
                        segments.empty() ? "its decay fit has no segment (mixed to the floor at once, or too few samples)"
-                                        : fmt::format("the last rate {:.3g} is not >= 0", rate)));
+                                        : fmt::format("the last rate {:.3g} is below zero by more than two standard "
+                                                      "errors (S rises)", rate)));
       continue;
     }
     // Long-term mixing is the slower decay after the short-term phases (thesis §4.2): a last segment that is
@@ -65,7 +69,6 @@ nlohmann::json mixing_rates(const nlohmann::json& mixing_summary, std::string& n
     // A long-term rate within two standard errors of zero is a level, not a rate: at the coarse spacings the
     // tracer mixes down to S a little above the random-mixture floor of the boxes (~1/sqrt(9)), and what is left
     // is the boxes' noise (the same two standard errors as a power line's slope, characteristic_fit.hpp).
-    const double err = number_or_nan(segments.back(), "k_stderr");
     const bool resolved = !(rate - 2.0 * err <= 0.0);
     const std::string key = fmt::format("k_{}{}", kind, !long_term ? "_short_term" : resolved ? "" : "_unresolved");
     if (!long_term)

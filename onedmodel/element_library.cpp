@@ -90,9 +90,11 @@ ElementSpec read_element(const Node& n) {
       const auto ends_with = [&](std::string_view tail) {
         return key.size() > tail.size() && key.compare(key.size() - tail.size(), tail.size(), tail) == 0;
       };
-      // A short-term rate (a run that ended before long-term mixing) and an unresolved one (within its errors of
-      // zero) are documentation: no kind of their own.
-      if (ends_with("_stderr") || ends_with("_short_term") || ends_with("_unresolved"))
+      // A short-term rate (a run that ended before long-term mixing) and an unresolved one (within two standard
+      // errors of zero, so possibly a little below it) are documentation: no kind of their own.
+      if (ends_with("_unresolved"))
+        mix->number(key, Range::any());
+      else if (ends_with("_stderr") || ends_with("_short_term"))
         mix->number(key, Range::non_negative());
       else if (key.rfind("k_", 0) == 0)
         e.mixing[key] = mix->number(key, Range::non_negative());

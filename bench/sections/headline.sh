@@ -38,8 +38,10 @@ section_headline() {
 ## Headline: C15 at the thesis' dx = 0.15 mm
 
 \`bench/run_benchmarks --only headline\`: \`tsesim -j2 calibrate --machine nano16 --elements C15 --points 3
---extra-points 0 --dx-mm 0.15\` with the library's settings in an empty cache, timed end to end (scene, packing,
-three runs, fits, library and plots): **$(printf '%.0f' "$wall") s, aim $HEADLINE_AIM_S s: $verdict.** Particle-steps
+--extra-points 0 --dx-mm 0.15 $ELEMENT_LIBRARY_NUMERICS\` in an empty cache, timed end to end (scene, packing,
+three runs, fits, library and plots). These are the library's numerics without its spin-up of 2 rev, which at this
+spacing would take some 6 h on 2 cores (README "Benchmarks"), so the coefficients miss the drift that the spin-up
+waits for (at 0.4 mm A2 +30 %): **$(printf '%.0f' "$wall") s, aim $HEADLINE_AIM_S s: $verdict.** Particle-steps
 per second of the whole command: $(awk -F, -v w="$wall" '{ printf "%.3g", $8 / w }' <<<"$line"). $compared
 
 | run | points | A1 | A2 | B1 | B2 | revolutions | wall time of the runs [s] | particle-steps |

@@ -200,15 +200,27 @@ TEST(CalibLibraryWriter, ALongTermRateWithinTwoStandardErrorsOfZeroIsUnresolvedA
   m["axial"]["decay_fit"]["segments"][1]["k"] = 0.02;
   m["axial"]["decay_fit"]["segments"][1]["k_stderr"] = 0.011;  // 1.8 standard errors above zero
   m["cross"]["decay_fit"]["segments"][1]["k_stderr"] = 0.0247;  // 0.05 is 2.02 standard errors: resolved
+  m["quarter"]["decay_fit"]["segments"][1]["k"] = -0.02;
+  m["quarter"]["decay_fit"]["segments"][1]["k_stderr"] = 0.011;  // 1.8 standard errors below zero: a level too
   std::string notes;
   const auto k = mixing_rates(m, notes);
   EXPECT_FALSE(k.contains("k_axial"));
   EXPECT_DOUBLE_EQ(k["k_axial_unresolved"].get<double>(), 0.02);
   EXPECT_DOUBLE_EQ(k["k_axial_unresolved_stderr"].get<double>(), 0.011);
   EXPECT_TRUE(k.contains("k_cross")) << k.dump();
+  EXPECT_FALSE(k.contains("k_quarter"));
+  EXPECT_DOUBLE_EQ(k["k_quarter_unresolved"].get<double>(), -0.02);
   EXPECT_NE(notes.find("k_axial: the long-term rate 0.02 ± 0.011 is within two standard errors of zero"),
             std::string::npos) << notes;
   EXPECT_EQ(notes.find("k_cross:"), std::string::npos) << notes;
+
+  // Beyond two standard errors below zero S rises: no rate of any name.
+  m["quarter"]["decay_fit"]["segments"][1]["k_stderr"] = 0.0099;
+  notes.clear();
+  const auto rising = mixing_rates(m, notes);
+  EXPECT_FALSE(rising.contains("k_quarter") || rising.contains("k_quarter_unresolved")) << rising.dump();
+  EXPECT_NE(notes.find("k_quarter left out: the last rate -0.02 is below zero by more than two standard errors"),
+            std::string::npos) << notes;
 }
 
 TEST(CalibLibraryWriter, PlotsShowTheSimulatedElementsWithTheirData) {

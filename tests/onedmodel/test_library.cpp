@@ -90,7 +90,7 @@ TEST(ElementLibrary, AShortTermOrUnresolvedRateIsReadButIsNoMixingKind) {
   const auto lib = load_library(variant("\"k_cross\": 0.04,", "\"k_cross\": 0.04, \"k_quarter_short_term\": 0.2,"));
   EXPECT_EQ(lib.elements.front().mixing.count("k_quarter_short_term"), 0u);
   const auto unresolved =
-      load_library(variant("\"k_cross\": 0.04,", "\"k_cross\": 0.04, \"k_quarter_unresolved\": 0.01,"));
+      load_library(variant("\"k_cross\": 0.04,", "\"k_cross\": 0.04, \"k_quarter_unresolved\": -0.01,"));
   EXPECT_EQ(unresolved.elements.front().mixing.count("k_quarter_unresolved"), 0u);
   EXPECT_EQ(lib.elements.front().mixing.count("k_cross"), 1u);
   expect_error_at(variant("\"k_cross\": 0.04,", "\"k_cross\": 0.04, \"k_quarter_short_term\": -0.2,"),
