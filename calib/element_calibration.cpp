@@ -54,18 +54,18 @@ nlohmann::json mixing_rates(const nlohmann::json& mixing_summary, std::string& n
                : mixing_summary.at(kind).at("decay_fit").at("segments");
     const double rate = segments.empty() ? std::nan("") : number_or_nan(segments.back(), "k");
     const double err = segments.empty() ? std::nan("") : number_or_nan(segments.back(), "k_stderr");
-    // A negative rate within two standard errors of zero is a level like a small positive one (below); one
-    // beyond them is S rising, which no decay rate describes.
-    if (!(rate >= 0.0) && !(rate + 2.0 * err >= 0.0)) {
-      note(fmt::format("k_{} left out: {}.", kind,
-                       segments.empty() ? "its decay fit has no segment (mixed to the floor at once, or too few samples)"
-                                        : fmt::format("the last rate {:.3g} is below zero by more than two standard "
-                                                      "errors (S rises)", rate)));
-      continue;
-    }
     // Long-term mixing is the slower decay after the short-term phases (thesis §4.2): a last segment that is
     // not slower than the one before it, or the only one, is a tracer front still passing.
     const bool long_term = segments.size() >= 2 && rate < number_or_nan(segments[segments.size() - 2], "k");
+    // A negative long-term rate within two standard errors of zero is a level like a small positive one (below);
+    // any other negative rate is S rising, which no decay rate describes.
+    if (!(rate >= 0.0) && !(long_term && rate + 2.0 * err >= 0.0)) {
+      note(fmt::format("k_{} left out: {}.", kind,
+                       segments.empty() ? "its decay fit has no segment (mixed to the floor at once, or too few samples)"
+                                        : fmt::format("the last rate {:.3g} is below zero{} (S rises)", rate,
+                                                      long_term ? " by more than two standard errors" : "")));
+      continue;
+    }
     // A long-term rate within two standard errors of zero is a level, not a rate: at the coarse spacings the
     // tracer mixes down to S a little above the random-mixture floor of the boxes (~1/sqrt(9)), and what is left
     // is the boxes' noise (the same two standard errors as a power line's slope, characteristic_fit.hpp).

@@ -221,6 +221,13 @@ TEST(CalibLibraryWriter, ALongTermRateWithinTwoStandardErrorsOfZeroIsUnresolvedA
   EXPECT_FALSE(rising.contains("k_quarter") || rising.contains("k_quarter_unresolved")) << rising.dump();
   EXPECT_NE(notes.find("k_quarter left out: the last rate -0.02 is below zero by more than two standard errors"),
             std::string::npos) << notes;
+
+  // A single negative segment is no level reached after a decay: left out, never a negative short-term rate.
+  m["cross"]["decay_fit"]["segments"] = json::array({{{"k", -0.01}, {"k_stderr", 0.011}}});
+  notes.clear();
+  const auto single = mixing_rates(m, notes);
+  EXPECT_FALSE(single.contains("k_cross_short_term") || single.contains("k_cross_unresolved")) << single.dump();
+  EXPECT_NE(notes.find("k_cross left out: the last rate -0.01 is below zero (S rises)"), std::string::npos) << notes;
 }
 
 TEST(CalibLibraryWriter, PlotsShowTheSimulatedElementsWithTheirData) {
