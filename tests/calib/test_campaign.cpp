@@ -11,10 +11,11 @@
 #include "calib/campaign.hpp"
 #include "common/errors.hpp"
 #include "oracle.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace tsesim::calib;
 using namespace tsesim::calib::testing;
+using tsesim::testing::TempDir;
 namespace fs = std::filesystem;
 
 namespace {

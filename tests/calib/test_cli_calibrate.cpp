@@ -6,9 +6,9 @@
 
 #include "calib/library_writer.hpp"
 #include "support/run_tsesim.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
-using tsesim::calib::testing::TempDir;
+using tsesim::testing::TempDir;
 using tsesim::testing::run_tsesim;
 namespace fs = std::filesystem;
 

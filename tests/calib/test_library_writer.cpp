@@ -14,10 +14,11 @@
 #include "common/plot.hpp"
 #include "onedmodel/element_library.hpp"
 #include "oracle.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace tsesim::calib;
 using namespace tsesim::calib::testing;
+using tsesim::testing::TempDir;
 namespace fs = std::filesystem;
 using nlohmann::json;
 

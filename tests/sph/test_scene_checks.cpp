@@ -9,6 +9,7 @@
 
 #include "sph/scene/scene.hpp"
 #include "sph/scene/scene_checks.hpp"
+#include "support/temp_dir.hpp"
 
 namespace tsesim::sph {
 namespace {
@@ -19,12 +20,10 @@ sph::Setup drag_channel(double gap_mm = 0.8) {
   nlohmann::json j = nlohmann::json::parse(std::ifstream(shipped));
   j["box"]["hi_mm"][1] = gap_mm;
   j["walls"][1]["point_mm"][1] = gap_mm;
-  const auto file = std::filesystem::temp_directory_path() /
-                    ("tsesim_scene_checks_" + std::to_string(static_cast<int>(gap_mm * 1000)) + ".json");
+  const tsesim::testing::TempDir tmp;
+  const auto file = tmp.path() / "drag_channel.json";
   std::ofstream(file) << j.dump();
-  auto setup = load_scene(file).setup;
-  std::filesystem::remove(file);
-  return setup;
+  return load_scene(file).setup;
 }
 
 bool mentions(const std::vector<std::string>& warnings, const std::string& what) {

@@ -1,5 +1,6 @@
 #pragma once
-// A fresh folder per test, removed afterwards.
+// A fresh folder per test and process, removed afterwards: ctest runs the tests of one program side by side, so a
+// fixed name would let one test delete what another is reading.
 #include <unistd.h>
 
 #include <filesystem>
@@ -7,14 +8,14 @@
 
 #include <gtest/gtest.h>
 
-namespace tsesim::calib::testing {
+namespace tsesim::testing {
 
 class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = std::filesystem::temp_directory_path() /
-            ("tsesim-calib-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" + std::to_string(::getpid()));
+            ("tsesim-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -25,4 +26,4 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-}  // namespace tsesim::calib::testing
+}  // namespace tsesim::testing
