@@ -44,7 +44,8 @@ class CalibrateCommand : public Command {
     sub_ = &sub;
     sub.add_option("--machine", machine_, "Machine (configs/machines/<name>.json), e.g. nano16")->required();
     sub.add_option("--elements", elements_, "Elements to calibrate, comma separated; <ID>-LH is derived from <ID> "
-                                            "by mirror symmetry (default: the machine's whole catalog)")
+                                            "by mirror symmetry (default: the machine's whole catalog); the --element-* settings of "
+                                            "other elements are ignored")
         ->delimiter(',');
     sub.add_option("--cache", cache_, "Folder of finished runs (default configs/library/runs/<machine>)");
     sub.add_option("--checkpoint-min", checkpoint_min_,
@@ -216,9 +217,15 @@ class CalibrateCommand : public Command {
                                      {"--element-pbg-Pa", &pbg_of}, {"--element-points", &points_of},
                                      {"--element-extra-points", &extra_of}, {"--element-mixing-rev", &mixing_rev_of},
                                      {"--element-spin-up-rev", &spin_up_of}, {"--element-max-rev", &max_rev_of}})
-      for (const auto& [id, unused] : *of)
-        if (std::find(sel.simulate.begin(), sel.simulate.end(), id) == sel.simulate.end())
-          throw InputError(fmt::format("{} {}: the element is not simulated in this campaign", option, id));
+      for (const auto& [id, unused] : *of) {
+        // The library's command with --elements narrowed to a few reruns them: the other elements' settings are
+        // then idle, but a name the machine lacks is a typo.
+        if (std::find(sel.simulate.begin(), sel.simulate.end(), id) != sel.simulate.end()) continue;
+        if (std::find(catalog.begin(), catalog.end(), id) == catalog.end())
+          throw InputError(fmt::format("{} {}: {} has no such element (its catalog: {})", option, id, machine_,
+                                       fmt::join(catalog, ", ")));
+        if (is_output_rank()) spdlog::info("{} {}: ignored, the element is not simulated in this campaign", option, id);
+      }
 
     // Thesis §2.3: the characteristics are those of creeping flow, which holds for Re_E <= 10.
     if (!setups.empty() && is_output_rank()) {

@@ -34,15 +34,13 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
       {"--elements C99", "\"C99\" is not in the catalog"},
       {"--quick --output " + shipped, "--quick never writes the shipped library"},
       {"--elements C15 --element-dx-mm C15=abc", "--element-dx-mm \"C15=abc\": expected ID=MM with a positive MM"},
-      {"--elements C15 --element-repulsion-r0-over-dx K60=0.1",
-       "--element-repulsion-r0-over-dx K60: the element is not simulated"},
+      {"--elements C15 --element-repulsion-r0-over-dx K6O=0.1", "--element-repulsion-r0-over-dx K6O: nano16 has no such element"},
       {"--elements C15 --element-pbg-Pa C15=-3", "--element-pbg-Pa \"C15=-3\": expected ID=PA with a positive PA"},
       {"--elements C15 --element-points C15=2.5", "--element-points C15=2.5: expected a whole number of points from 2 to 20"},
       {"--elements C15 --element-extra-points C15=1.5", "--element-extra-points C15=1.5: expected a whole number from 0 to 10"},
       {"--elements C15 --extra-points -1", "--extra-points"},
       {"--elements C15 --mixing-rev 0", "--mixing-rev"},
       {"--elements C15 --element-mixing-rev C15=0", "--element-mixing-rev \"C15=0\": expected ID=R with a positive R"},
-      {"--elements C15 --element-mixing-rev K60=5", "--element-mixing-rev K60: the element is not simulated"},
       {"--elements C15 --tol-abs-vstar -1e-3", "--tol-abs-vstar"},
       {"--elements C15 --tracer-start-rev -1", "--tracer-start-rev"},
       {"--elements C15 --viscosity-Pa-s 0", "--viscosity-Pa-s"},
@@ -55,7 +53,6 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
       {"--elements C15 --element-spin-up-rev C15=-1",
        "--element-spin-up-rev \"C15=-1\": expected ID=REV with a non-negative REV"},
       {"--elements C15 --element-max-rev C15=0", "--element-max-rev \"C15=0\": expected ID=REV with a positive REV"},
-      {"--elements C15 --element-max-rev K30=2", "--element-max-rev K30: the element is not simulated"},
       {"--elements C15 --spin-up-rev 2 --max-rev 2", "C15: a spin-up of 2 rev (--spin-up-rev, --element-spin-up-rev) is not below "
                                          "its revolution limit of 2"},
   };
@@ -105,6 +102,22 @@ nlohmann::json campaign_inputs(const std::string& args) {
   return nlohmann::json::parse(is).at("inputs");
 }
 }  // namespace
+
+TEST(CalibCli, TheLibrarysCommandNarrowedToOneElementIgnoresTheOthersSettings) {
+  // What the README does to rerun one element: its --element-* options for K30 and K60 are idle, not errors.
+  TempDir tmp;
+  const auto r = run_tsesim("calibrate --machine nano16 --cached-only --cache " + (tmp.path() / "runs").string() +
+                                " --elements C15 --element-points K60=2 --element-mixing-rev K30=5 -o " +
+                                tmp.path().string());
+  EXPECT_EQ(r.code, 2) << r.output;  // --cached-only with nothing cached
+  EXPECT_NE(r.output.find("--element-points K60: ignored, the element is not simulated in this campaign"),
+            std::string::npos)
+      << r.output;
+  std::ifstream is(tmp.path() / "run.json");
+  const auto runs = nlohmann::json::parse(is).at("inputs").at("characteristic_runs");
+  EXPECT_EQ(runs.size(), 1u);
+  EXPECT_TRUE(runs.contains("C15"));
+}
 
 TEST(CalibCli, TheDefaultsAreTheLibrarysNumericsAndNumericsThesisKeepsTheElementRunsOwn) {
   const auto lib = campaign_inputs("--elements C15,K30");
