@@ -65,42 +65,51 @@ std::string layer(std::size_t n, const std::string& point_cols, const std::strin
 }
 
 void write_mixing_plot(RunFolder& folder, const std::vector<const CalibratedElement*>& shown) {
+  // Per kind the rate and its standing: the long-term rate where the run resolved it, else its last (short-term)
+  // or its unresolved level. The standing is per bar, since one element may have all three.
   std::string csv = "element";
-  for (const char* kind : sph::kTracerKinds) csv += fmt::format(",k_{0},k_{0}_stderr", kind);
+  for (const char* kind : sph::kTracerKinds) csv += fmt::format(",k_{0},k_{0}_stderr,k_{0}_is", kind);
   csv += "\n";
   bool any = false;
   for (const auto* e : shown) {
     std::string row;
-    bool short_term = false, unresolved = false, has = false;
+    bool has = false;
     for (const char* kind : sph::kTracerKinds) {
-      // The long-term rate where the run resolved it, else its last (short-term) or unresolved rate, marked on
-      // the label.
-      std::string key = fmt::format("k_{}", kind);
-      if (!e->mixing.contains(key) && e->mixing.contains(key + "_short_term")) {
-        key += "_short_term";
-        short_term = true;
-      } else if (!e->mixing.contains(key) && e->mixing.contains(key + "_unresolved")) {
-        key += "_unresolved";
-        unresolved = true;
-      }
-      has = has || e->mixing.contains(key);
-      row += fmt::format(",{},{}", cell(value_or_nan(e->mixing, key.c_str())),
-                         cell(value_or_nan(e->mixing, (key + "_stderr").c_str())));
+      const std::string key = fmt::format("k_{}", kind);
+      std::string used = key, is = "long-term";
+      for (const auto& [suffix, other] : {std::pair{"_short_term", "short-term"}, {"_unresolved", "unresolved"}})
+        if (!e->mixing.contains(used) && e->mixing.contains(key + suffix)) used = key + suffix, is = other;
+      const bool present = e->mixing.contains(used);
+      has = has || present;
+      row += fmt::format(",{},{},{}", cell(value_or_nan(e->mixing, used.c_str())),
+                         cell(value_or_nan(e->mixing, (used + "_stderr").c_str())), present ? is : "");
     }
-    // Only elements with a rate: gnuplot's histogram ends at a row of missing values.
-    if (has) csv += e->name + (short_term ? "*" : "") + (unresolved ? "+" : "") + row + "\n";
+    if (has) csv += e->name + row + "\n";
     any = any || has;
   }
   if (!any) return;
   folder.write_text("mixing_rates.csv", csv);
+  // Boxes at computed positions rather than gnuplot's histogram style, so that each bar gets the fill of its
+  // standing: solid long-term, hatched short-term, open unresolved (which may lie below zero).
+  std::string plot = "plot ";
+  const char* fills[] = {"solid 0.6", "pattern 4", "empty"};
+  const char* standings[] = {"long-term", "short-term", "unresolved"};
+  for (int s = 0; s < 3; ++s)
+    plot += fmt::format(
+        "for [i=0:2] 'mixing_rates.csv' u ($0 + (i - 1) * w):(strcol(4 + 3 * i) eq '{0}' ? column(2 + 3 * i) : NaN):"
+        "(column(3 + 3 * i)) w boxerrorbars lc (i + 1) fs {1} border lt (i + 1) {2}, \\\n     ",
+        standings[s], fills[s], s == 0 ? "t word(kinds, i + 1)" : "notitle");
+  for (int s = 1; s < 3; ++s)
+    plot += fmt::format("NaN w boxes lc rgb 'black' fs {} border lt -1 t '{}', \\\n     ", fills[s], standings[s]);
+  plot += "'' u 0:(NaN):xtic(1) notitle\n";
   render_plot(folder, "mixing_rates",
               "set datafile separator ','\nset datafile missing '?'\nset key top left autotitle columnhead\n"
-              "set style data histograms\nset style histogram errorbars gap 2 lw 1\nset style fill solid 0.6 border -1\n"
-              "set yrange [0:*]\nset ylabel 'segregation rate k (1/rev)'\n"
+              "kinds = 'axial cross quarter'\nw = 0.27\nset boxwidth w\nset xrange [-0.6:*]\nset offsets 0, 0.6, 0, 0\n"
+              "set xzeroaxis\nset ylabel 'segregation rate k (1/rev)'\n"
               "set title \"distributive mixing: S = S0 exp(-k N), last segment of the decay fit\\n"
-              "* the run ended before long-term mixing: its last, short-term rate; "
-              "+ a long-term rate within two standard errors of zero\"\n"
-              "plot 'mixing_rates.csv' u 2:3:xtic(1) t 'axial', '' u 4:5 t 'cross', '' u 6:7 t 'quarter'\n");
+              "short-term: the run ended before long-term mixing; unresolved: a long-term rate within two standard "
+              "errors of zero\"\n" +
+                  plot);
 }
 
 // Thesis Fig. 4.6 for every element whose mixing run kept its series: log S against N with the decay fit.

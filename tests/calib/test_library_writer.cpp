@@ -266,6 +266,25 @@ TEST(CalibLibraryWriter, PlotsShowTheSimulatedElementsWithTheirData) {
     EXPECT_TRUE(fs::exists(tmp.path() / "plots" / png)) << png;
 }
 
+TEST(CalibLibraryWriter, TheMixingPlotGivesEachRateItsOwnStanding) {
+  // One element may have a long-term rate of one kind, a short-term of another and an unresolved level of the third.
+  TempDir tmp;
+  auto lib = nano16_library(tmp);
+  lib.elements[0].mixing = {{"k_axial", 0.2},          {"k_axial_stderr", 0.01},
+                            {"k_cross_short_term", 0.1}, {"k_cross_short_term_stderr", 0.02},
+                            {"k_quarter_unresolved", -0.03}, {"k_quarter_unresolved_stderr", 0.02}};
+  lib.elements[2].mixing = json::object();  // K60 without rates: no row
+  tsesim::RunFolder folder(tmp.path() / "plots", "calibrate", {});
+  write_calibration_plots(folder, lib.elements);
+  std::ifstream in(tmp.path() / "plots" / "mixing_rates.csv");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0], "element,k_axial,k_axial_stderr,k_axial_is,k_cross,k_cross_stderr,k_cross_is,k_quarter,"
+                     "k_quarter_stderr,k_quarter_is");
+  EXPECT_EQ(rows[1], "C15,0.2,0.01,long-term,0.1,0.02,short-term,-0.03,0.02,unresolved");
+}
+
 TEST(CalibLibraryWriter, AConveyingElementOfFlatPowerIsWrittenWithB0AndItsMirrorKeepsIt) {
   // P* = 3000 at every V* (B1 far beyond the points) with the oracle's errors of 0.01: no significant slope.
   TempDir tmp;
