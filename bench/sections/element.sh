@@ -13,7 +13,7 @@ ELEMENT_LIBRARY_NUMERICS="--pbg-Pa 0 --tensile-control --shifting 1 --hold-free-
 ELEMENT_SPUN_NUMERICS="${ELEMENT_LIBRARY_NUMERICS% --spin-up-rev 0} --spin-up-rev 2 --max-rev 3 --warm-start"
 
 # Spacings of the C15 front, the finest first (it is the reference). 0.25, 0.4 and 0.6 mm are in the shipped cache
-# with these numerics (0.25 mm: 482 s on 2 threads); the thesis' 0.15 mm took 134 min with the former numerics
+# with both numerics (0.25 mm: 482 s of runs on 2 threads unspun, 3,242 s spun); the thesis' 0.15 mm took 134 min with the former numerics
 # and is the headline's (bench/sections/headline.sh).
 element_c15_spacings() { if [ "$MODE" = full ]; then echo "0.25 0.3 0.4 0.6"; else echo "0.25 0.4 0.6"; fi; }
 
@@ -286,7 +286,7 @@ section_element() {
 | --- | --- | --- |
 | Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | section headline (`--only headline`, or `--full`): `tsesim -j2 calibrate` with the library's settings and `--dx-mm 0.15` in an empty cache, timed end to end | its verdict there (not part of the quick suite); the front's reference is 0.25 mm, the finest spacing cached with the library's numerics |
 | Element sweeps of dx, c, time-step factor, cell length, averaging window | the front and the sweep table above | measured on C15 without the spin-up (dx at the library's settings, the rest at dx = 0.4 mm) |
-| The C15 front with the spin-up, as the library ran | the second front above | the spacings in the cache; its finest, 0.25 mm, is what `--full` runs (about 50 min on 2 threads) |
+| The C15 front with the spin-up, as the library ran | the second front above | 0.25, 0.4 and 0.6 mm from the cache (the 0.25 mm reference since sitting 23: 3,242 s of runs on 2 threads); `--full` adds 0.3 mm |
 | DESIGN.md §7 ideas 1-4 (smallest periodic cell, c, time-step factor, steady-state detection and window) | the sweep table above | on and off, or two settings each, on C15; the time step is a fixed factor on the limits, not adaptive |
 | DESIGN.md §7 idea 5 (warm start from a converged field) | the sweep table above (`--warm-start`) | on and off on C15; off by default, as it saves no steps there (README "Benchmarks") |
 | DESIGN.md §7 idea 6 (cell lists, sorting, OpenMP, MPI slabs; a skin to rebuild lists rarely) | `tsesim sph channel_3d_benchmark`; the step-cost table above | OpenMP and MPI in the throughput table above; the skin on and off in the step-cost table |
