@@ -96,15 +96,18 @@ void write_mixing_plot(RunFolder& folder, const std::vector<const CalibratedElem
   const char* standings[] = {"long-term", "short-term", "unresolved"};
   for (int s = 0; s < 3; ++s)
     plot += fmt::format(
-        "for [i=0:2] 'mixing_rates.csv' u ($0 + (i - 1) * w):(strcol(4 + 3 * i) eq '{0}' ? column(2 + 3 * i) : NaN):"
-        "(column(3 + 3 * i)) w boxerrorbars lc (i + 1) fs {1} border lt (i + 1) {2}, \\\n     ",
-        standings[s], fills[s], s == 0 ? "t word(kinds, i + 1)" : "notitle");
+        "for [i=0:{3}] 'mixing_rates.csv' u ($0 + (i - {4}) * w):(strcol(4 + 3 * i) eq '{0}' ? column(2 + 3 * i) : "
+        "NaN):(column(3 + 3 * i)) w boxerrorbars lc (i + 1) fs {1} border lt (i + 1) {2}, \\\n     ",
+        standings[s], fills[s], s == 0 ? "t word(kinds, i + 1)" : "notitle", sph::kTracerKinds.size() - 1,
+        (sph::kTracerKinds.size() - 1) / 2.0);
   for (int s = 1; s < 3; ++s)
     plot += fmt::format("NaN w boxes lc rgb 'black' fs {} border lt -1 t '{}', \\\n     ", fills[s], standings[s]);
   plot += "'' u 0:(NaN):xtic(1) notitle\n";
   render_plot(folder, "mixing_rates",
               "set datafile separator ','\nset datafile missing '?'\nset key top left autotitle columnhead\n"
-              "kinds = 'axial cross quarter'\nw = 0.27\nset boxwidth w\nset xrange [-0.6:*]\nset offsets 0, 0.6, 0, 0\n"
+              "kinds = '" +
+                  fmt::format("{}", fmt::join(sph::kTracerKinds, " ")) +
+                  "'\nw = 0.27\nset boxwidth w\nset xrange [-0.6:*]\nset offsets 0, 0.6, 0, 0\n"
               "set xzeroaxis\nset ylabel 'segregation rate k (1/rev)'\n"
               "set title \"distributive mixing: S = S0 exp(-k N), last segment of the decay fit\\n"
               "short-term: the run ended before long-term mixing; unresolved: a long-term rate within two standard "
