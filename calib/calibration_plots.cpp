@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "common/plot.hpp"
+#include "onedmodel/mixing_rate_key.hpp"
 #include "sph/diagnostics/segregation_plot.hpp"
 #include "sph/scene/element_run.hpp"
 
@@ -75,14 +76,14 @@ void write_mixing_plot(RunFolder& folder, const std::vector<const CalibratedElem
     std::string row;
     bool has = false;
     for (const char* kind : sph::kTracerKinds) {
-      const std::string key = fmt::format("k_{}", kind);
-      std::string used = key, is = "long-term";
-      for (const auto& [suffix, other] : {std::pair{"_short_term", "short-term"}, {"_unresolved", "unresolved"}})
-        if (!e->mixing.contains(used) && e->mixing.contains(key + suffix)) used = key + suffix, is = other;
-      const bool present = e->mixing.contains(used);
-      has = has || present;
+      std::string used;
+      const char* is = "";
+      for (const oned::RateStanding s : oned::kRateStandings)
+        if (used.empty() && e->mixing.contains(oned::mixing_rate_key(kind, s)))
+          used = oned::mixing_rate_key(kind, s), is = oned::standing_name(s);
+      has = has || !used.empty();
       row += fmt::format(",{},{},{}", cell(value_or_nan(e->mixing, used.c_str())),
-                         cell(value_or_nan(e->mixing, (used + "_stderr").c_str())), present ? is : "");
+                         cell(value_or_nan(e->mixing, (used + "_stderr").c_str())), is);
     }
     if (has) csv += e->name + row + "\n";
     any = any || has;
@@ -93,15 +94,15 @@ void write_mixing_plot(RunFolder& folder, const std::vector<const CalibratedElem
   // standing: solid long-term, hatched short-term, open unresolved (which may lie below zero).
   std::string plot = "plot ";
   const char* fills[] = {"solid 0.6", "pattern 4", "empty"};
-  const char* standings[] = {"long-term", "short-term", "unresolved"};
   for (int s = 0; s < 3; ++s)
     plot += fmt::format(
         "for [i=0:{3}] 'mixing_rates.csv' u ($0 + (i - {4}) * w):(strcol(4 + 3 * i) eq '{0}' ? column(2 + 3 * i) : "
         "NaN):(column(3 + 3 * i)) w boxerrorbars lc (i + 1) fs {1} border lt (i + 1) {2}, \\\n     ",
-        standings[s], fills[s], s == 0 ? "t word(kinds, i + 1)" : "notitle", sph::kTracerKinds.size() - 1,
-        (sph::kTracerKinds.size() - 1) / 2.0);
+        oned::standing_name(oned::kRateStandings[s]), fills[s], s == 0 ? "t word(kinds, i + 1)" : "notitle",
+        sph::kTracerKinds.size() - 1, (sph::kTracerKinds.size() - 1) / 2.0);
   for (int s = 1; s < 3; ++s)
-    plot += fmt::format("NaN w boxes lc rgb 'black' fs {} border lt -1 t '{}', \\\n     ", fills[s], standings[s]);
+    plot += fmt::format("NaN w boxes lc rgb 'black' fs {} border lt -1 t '{}', \\\n     ", fills[s],
+                        oned::standing_name(oned::kRateStandings[s]));
   plot += "'' u 0:(NaN):xtic(1) notitle\n";
   render_plot(folder, "mixing_rates",
               "set datafile separator ','\nset datafile missing '?'\nset key top left autotitle columnhead\n"

@@ -8,6 +8,7 @@
 #include "calib/mirror.hpp"
 #include "calib/run_summary.hpp"
 #include "common/output.hpp"
+#include "onedmodel/mixing_rate_key.hpp"
 #include "sph/diagnostics/summary.hpp"
 #include "sph/scene/element_run.hpp"
 #include "tsesim_version.hpp"
@@ -70,17 +71,20 @@ nlohmann::json mixing_rates(const nlohmann::json& mixing_summary, std::string& n
     // tracer mixes down to S a little above the random-mixture floor of the boxes (~1/sqrt(9)), and what is left
     // is the boxes' noise (the same two standard errors as a power line's slope, characteristic_fit.hpp).
     const bool resolved = !(rate - 2.0 * err <= 0.0);
-    const std::string key = fmt::format("k_{}{}", kind, !long_term ? "_short_term" : resolved ? "" : "_unresolved");
+    const std::string key = oned::mixing_rate_key(
+        kind, !long_term ? oned::RateStanding::short_term
+              : resolved ? oned::RateStanding::long_term
+                         : oned::RateStanding::unresolved);
     if (!long_term)
       note(fmt::format("k_{}: the run ended before long-term mixing (its last rate is not below the one before), "
-                       "so only k_{}_short_term, the last rate, which the 1-D model does not use.",
-                       kind, kind));
+                       "so only {}, the last rate, which the 1-D model does not use.",
+                       kind, key));
     else if (!resolved) {
       const auto& seg = mixing_summary.at(kind).value("segregation", nlohmann::json::object());
       note(fmt::format("k_{}: the long-term rate {:.3g} ± {:.2g} is within two standard errors of zero (S ends at "
                        "{:.3g}, the random-mixture floor of these boxes is {:.3g}): not resolved, kept as "
-                       "k_{}_unresolved, which the 1-D model does not use.",
-                       kind, rate, err, number_or_nan(seg, "S"), number_or_nan(seg, "S_random_mixture"), kind));
+                       "{}, which the 1-D model does not use.",
+                       kind, rate, err, number_or_nan(seg, "S"), number_or_nan(seg, "S_random_mixture"), key));
     }
     k[key] = rate;
     if (std::isfinite(err)) k[key + "_stderr"] = err;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "common/config.hpp"
+#include "onedmodel/mixing_rate_key.hpp"
 
 namespace tsesim::oned {
 
@@ -87,16 +88,15 @@ ElementSpec read_element(const Node& n) {
   e.ch = read_characteristic(n.object("characteristic"), e.hand);
   if (auto mix = n.object_if("mixing")) {
     for (const auto& [key, value] : mix->raw().items()) {
-      const auto ends_with = [&](std::string_view tail) {
-        return key.size() > tail.size() && key.compare(key.size() - tail.size(), tail.size(), tail) == 0;
-      };
+      const auto rate = parse_mixing_rate_key(key);
+      if (!rate) continue;  // left for done() to name
       // A short-term rate (a run that ended before long-term mixing) and an unresolved one (within two standard
       // errors of zero, so possibly a little below it) are documentation: no kind of their own.
-      if (ends_with("_unresolved"))
+      if (rate->standing == RateStanding::unresolved && !rate->is_stderr)
         mix->number(key, Range::any());
-      else if (ends_with("_stderr") || ends_with("_short_term"))
+      else if (rate->standing != RateStanding::long_term || rate->is_stderr)
         mix->number(key, Range::non_negative());
-      else if (key.rfind("k_", 0) == 0)
+      else
         e.mixing[key] = mix->number(key, Range::non_negative());
     }
     mix->allow("note");

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "common/config.hpp"
+#include "onedmodel/mixing_rate_key.hpp"
 #include "support.hpp"
 
 using namespace tsesim::oned;
@@ -95,6 +96,24 @@ TEST(ElementLibrary, AShortTermOrUnresolvedRateIsReadButIsNoMixingKind) {
   EXPECT_EQ(lib.elements.front().mixing.count("k_cross"), 1u);
   expect_error_at(variant("\"k_cross\": 0.04,", "\"k_cross\": 0.04, \"k_quarter_short_term\": -0.2,"),
                   "/elements/0/mixing/k_quarter_short_term");
+}
+
+TEST(MixingRateKey, TheCalibratorsNamesReadBackAsTheirKindAndStanding) {
+  for (const RateStanding s : kRateStandings) {
+    const std::string key = mixing_rate_key("quarter", s);
+    for (const std::string& name : {key, key + "_stderr"}) {
+      const auto parsed = parse_mixing_rate_key(name);
+      ASSERT_TRUE(parsed) << name;
+      EXPECT_EQ(parsed->kind, "quarter") << name;
+      EXPECT_EQ(parsed->standing, s) << name;
+      EXPECT_EQ(parsed->is_stderr, name != key) << name;
+    }
+  }
+  EXPECT_EQ(mixing_rate_key("axial", RateStanding::long_term), "k_axial");
+  EXPECT_EQ(mixing_rate_key("axial", RateStanding::unresolved), "k_axial_unresolved");
+  // Not a rate: no k_ prefix, or nothing of a kind left once the suffixes are off.
+  for (const char* other : {"note", "kappa", "k_", "k__unresolved", "k__stderr"})
+    EXPECT_FALSE(parse_mixing_rate_key(other)) << other;
 }
 
 TEST(ElementLibrary, AConveyingElementOfConstantPowerHasB0InPlaceOfItsPowerLine) {
