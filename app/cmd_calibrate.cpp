@@ -101,7 +101,8 @@ class CalibrateCommand : public Command {
     add_element_numerics_options(sub, dt_factor_, cell_mm_, "a mixing run takes the full element", control_);
     sub.add_flag("--warm-start,!--no-warm-start", warm_.on,
                  "Start each characteristic run after an element's first from the final flow of its last run (not a "
-                 "run input: the cache keys are unchanged, the summary names the source)");
+                 "run input: the cache keys are unchanged, the summary names the source; default with --numerics "
+                 "library, so that an element spins up once)");
     sub.add_option("--warm-min-tau", warm_.min_relaxation_times,
                    "Start-up minimum of a warm-started run, in relaxation times tau (a cold start's is --min-tau)")
         ->check(CLI::PositiveNumber);
@@ -347,11 +348,14 @@ class CalibrateCommand : public Command {
   }
 
   // The library's numerics (app/numerics_preset.hpp) for the options not given; the spin-up goes by element type,
-  // unless --quick, which waits for no drift.
+  // unless --quick, which waits for no drift. Warm starts come with them: a spun-up element's later points start
+  // from its spun-up flow instead of spinning up again, and without the spin-up they still save a third of the
+  // revolutions on C15 (README "Benchmarks").
   bool unset(const char* option) const { return sub_->get_option(option)->count() == 0; }
   void apply_numerics() {
     spin_up_by_type_ = numerics_ == "library" && unset("--spin-up-rev") && !quick_;
     limit_follows_spin_up_ = unset("--max-rev");
+    if (numerics_ == "library" && unset("--warm-start")) warm_.on = true;
     if (numerics_ == "library")
       apply_library_numerics(*sub_, {pbg_, tensile_control_, shifting_, hold_free_volume_, diffusion_,
                                      max_density_deviation_, tol_abs_vstar_});

@@ -19,13 +19,15 @@ element_c15_spacings() { if [ "$MODE" = full ]; then echo "0.25 0.3 0.4 0.6"; el
 
 # The shipped library's run settings: the C15 plan with three points and no extras, written to DIR/lib_NAME.json;
 # further arguments change one setting (the sweeps). One thread unless ELEMENT_THREADS says; ELEMENT_NUMERICS
-# replaces the numerics (the spun-up front).
+# replaces the numerics (the spun-up front). Without it every run starts from rest, as the cached runs of the
+# front and the sweeps did (calibrate warm-starts by default since sitting 24; the sweeps' warm-start row says what
+# that changes).
 element_c15_calibrate() {
   local dx=$1 dir=$2 name=$3 only=$4
   shift 4
   # shellcheck disable=SC2086 # $only is one flag or nothing, the numerics a list of options
   "$TSESIM" -q -j"${ELEMENT_THREADS:-1}" calibrate --machine nano16 --elements C15 --points 3 --extra-points 0 --dx-mm "$dx" \
-    ${ELEMENT_NUMERICS:-$ELEMENT_LIBRARY_NUMERICS} --tol-abs-vstar 1e-3 $only "$@" \
+    ${ELEMENT_NUMERICS:-$ELEMENT_LIBRARY_NUMERICS --no-warm-start} --tol-abs-vstar 1e-3 $only "$@" \
     --cache "$dir/runs" --output "$dir/lib_$name.json" -o "$dir/cal_$name"
 }
 
@@ -284,11 +286,11 @@ section_element() {
 
 | benchmark of issue #9 | measured by | state |
 | --- | --- | --- |
-| Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | section headline (`--only headline`, or `--full`): `tsesim -j2 calibrate` with the library's settings and `--dx-mm 0.15` in an empty cache, timed end to end | its verdict there (not part of the quick suite); the front's reference is 0.25 mm, the finest spacing cached with the library's numerics |
+| Headline: C15 characteristic at dx = 0.15 mm end to end, aim <= 30 min on 2 cores | section headline (`--only headline`, or `--full`): `tsesim -j2 calibrate` with the library's settings and `--dx-mm 0.15` in an empty cache, timed end to end | its verdict there (not part of the quick suite); sitting 24: 7,204 s, missed by 2.8 times or more (README "Benchmarks"), its runs in the shipped cache; the fronts' reference stays 0.25 mm, the finest spacing cached with both numerics |
 | Element sweeps of dx, c, time-step factor, cell length, averaging window | the front and the sweep table above | measured on C15 without the spin-up (dx at the library's settings, the rest at dx = 0.4 mm) |
 | The C15 front with the spin-up, as the library ran | the second front above | 0.25, 0.4 and 0.6 mm from the cache (the 0.25 mm reference since sitting 23: 3,242 s of runs on 2 threads); `--full` adds 0.3 mm |
 | DESIGN.md §7 ideas 1-4 (smallest periodic cell, c, time-step factor, steady-state detection and window) | the sweep table above | on and off, or two settings each, on C15; the time step is a fixed factor on the limits, not adaptive |
-| DESIGN.md §7 idea 5 (warm start from a converged field) | the sweep table above (`--warm-start`) | on and off on C15; off by default, as it saves no steps there (README "Benchmarks") |
+| DESIGN.md §7 idea 5 (warm start from a converged field) | the sweep table above (`--warm-start`) | on and off on C15; calibrate's default since sitting 24: a third fewer revolutions without the spin-up, one spin-up per element with it (README "Benchmarks") |
 | DESIGN.md §7 idea 6 (cell lists, sorting, OpenMP, MPI slabs; a skin to rebuild lists rarely) | `tsesim sph channel_3d_benchmark`; the step-cost table above | OpenMP and MPI in the throughput table above; the skin on and off in the step-cost table |
 | DESIGN.md §7 ideas 7, 8 (wall terms only within the support; tracers only when asked) | the step-cost table above | idea 7 always on (no off switch: beyond the support its terms are zero); the distance table off, and tracers sampled, measured as step cost |
 | Defaults of `tsesim calibrate` and `--quick`, and the error each buys | the sweep table above (`calibrate --quick` row) | README "Benchmarks" |

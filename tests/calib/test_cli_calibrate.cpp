@@ -136,6 +136,9 @@ TEST(CalibCli, TheDefaultsAreTheLibrarysNumericsAndNumericsThesisKeepsTheElement
   EXPECT_EQ(lib.at("characteristic_runs").at("K30").at("spin_up_rev").get<double>(), 0.0);
   EXPECT_EQ(lib.at("characteristic_runs").at("K30").at("max_rev").get<double>(), 2.0);
   EXPECT_EQ(lib.at("dx_mm").get<double>(), 0.15);  // the thesis' spacing either way
+  EXPECT_TRUE(lib.at("warm_start").get<bool>());    // one spin-up per element
+  EXPECT_FALSE(campaign_inputs("--elements C15 --no-warm-start").at("warm_start").get<bool>());
+  EXPECT_TRUE(campaign_inputs("--elements C15 --quick").at("warm_start").get<bool>());
 
   // A given option wins over the preset: an explicit limit holds, and a spin-up given applies to every element.
   const auto given = campaign_inputs("--elements C15,K30 --dx-mm 0.6 --no-tensile-control --shifting 0 --spin-up-rev 1 --max-rev 4");
@@ -152,6 +155,7 @@ TEST(CalibCli, TheDefaultsAreTheLibrarysNumericsAndNumericsThesisKeepsTheElement
   EXPECT_EQ(thesis.at("density_diffusion_delta").get<double>(), 0.0);
   EXPECT_EQ(thesis.at("characteristic_runs").at("C15").at("spin_up_rev").get<double>(), 0.0);
   EXPECT_EQ(thesis.at("characteristic_runs").at("C15").at("max_rev").get<double>(), 2.0);
+  EXPECT_FALSE(thesis.at("warm_start").get<bool>());  // each run from rest, as the thesis' runs
 }
 
 TEST(CalibCli, LibraryCommandPrintsTheTableAndTheTrendChecks) {
