@@ -355,10 +355,10 @@ class CalibrateCommand : public Command {
   void apply_numerics() {
     spin_up_by_type_ = numerics_ == "library" && unset("--spin-up-rev") && !quick_;
     limit_follows_spin_up_ = unset("--max-rev");
-    if (numerics_ == "library" && unset("--warm-start")) warm_.on = true;
-    if (numerics_ == "library")
-      apply_library_numerics(*sub_, {pbg_, tensile_control_, shifting_, hold_free_volume_, diffusion_,
-                                     max_density_deviation_, tol_abs_vstar_});
+    if (numerics_ != "library") return;
+    if (unset("--warm-start")) warm_.on = true;
+    apply_library_numerics(*sub_, {pbg_, tensile_control_, shifting_, hold_free_volume_, diffusion_,
+                                   max_density_deviation_, tol_abs_vstar_});
   }
   double characteristic_limit(double spin_up) const {
     return limit_follows_spin_up_ ? limit_past_spin_up(max_rev_, spin_up) : max_rev_;
