@@ -1,9 +1,9 @@
 # The headline of issue #9 (sourced by bench/run_benchmarks): the C15 characteristic at the thesis' dx = 0.15 mm,
 # end to end on 2 threads in an empty cache, against the aim of 30 minutes on 2 cores. It runs only when named
-# (--only headline) or with --full, since it takes longer than the whole quick suite: in sitting 24 the first point
-# (f_z = 0) took 1,019 s and the second (the probe) 3,848 s, whose V* and P* drifted for 0.2 rev before they
-# settled; every run starts from rest, as that measurement's did. The coefficients are compared with the 0.15 mm
-# runs of the shipped cache (made with earlier binaries, the same inputs): sitting 24's three.
+# (--only headline) or with --full, since it takes longer than the whole quick suite. It runs what `tsesim calibrate`
+# does by default without the spin-up: the library's numerics, each later point warm-started from the one before. The
+# coefficients are compared with the 0.15 mm runs of the shipped cache (sitting 24's three, every run from rest, made
+# with an earlier binary from the same inputs), which gives what the warm starts change at this spacing.
 
 HEADLINE_AIM_S=1800
 
@@ -12,9 +12,10 @@ section_headline() {
   rm -rf "$dir"
   mkdir -p "$dir/runs" "$dir/shipped/runs"
   cp -f "$REPO"/configs/library/runs/nano16/C15_*.json "$dir/shipped/runs/"
-  bench_note "headline: C15 at dx = 0.15 mm from an empty cache on 2 threads (sitting 24: 1,019 s and 3,848 s of runs for its first two points)"
+  bench_note "headline: C15 at dx = 0.15 mm from an empty cache on 2 threads (sitting 24, from rest and before the pair terms were evaluated once: 7,204 s)"
   t0=$(now_s)
-  if ! ELEMENT_THREADS=2 element_c15_calibrate 0.15 "$dir" new "" >"$dir/calibrate.log" 2>&1; then
+  if ! ELEMENT_THREADS=2 ELEMENT_NUMERICS="$ELEMENT_LIBRARY_NUMERICS --warm-start" \
+    element_c15_calibrate 0.15 "$dir" new "" >"$dir/calibrate.log" 2>&1; then
     record_failure "headline: calibrate failed: $(grep -m3 error "$dir/calibrate.log" | tr '\n' ' ')"
     return 0
   fi
@@ -24,7 +25,7 @@ section_headline() {
   if element_c15_calibrate 0.15 "$dir/shipped" ref --cached-only >"$dir/shipped/calibrate.log" 2>&1; then
     ref=$(element_c15_line "$dir/shipped/lib_ref.json")
     errors=$(element_errors "$ref" "$line")
-    compared="Against the shipped cache's 0.15 mm runs (earlier binaries, the same inputs) A1, A2, B1, B2 differ by $(cut -d, -f1-4 <<<"$errors" | sed 's/,/ %, /g') %."
+    compared="Against the shipped cache's 0.15 mm runs (every run from rest, an earlier binary, the same inputs) A1, A2, B1, B2 differ by $(cut -d, -f1-4 <<<"$errors" | sed 's/,/ %, /g') %."
     rows="shipped cache,$ref"$'\n'
   else
     compared="The shipped cache lacks 0.15 mm runs of this plan to compare with; this run's cache files (\`$dir/runs/\`), copied into \`configs/library/runs/nano16/\`, would complete it."
@@ -39,9 +40,9 @@ section_headline() {
 ## Headline: C15 at the thesis' dx = 0.15 mm
 
 \`bench/run_benchmarks --only headline\`: \`tsesim -j2 calibrate --machine nano16 --elements C15 --points 3
---extra-points 0 --dx-mm 0.15 $ELEMENT_LIBRARY_NUMERICS\` in an empty cache, timed end to end (scene, packing,
-three runs, fits, library and plots). These are the library's numerics without its spin-up of 2 rev and with
-every run from rest; at 0.25 mm the spin-up moved C15 by 3 % at most (README "Benchmarks"):
+--extra-points 0 --dx-mm 0.15 $ELEMENT_LIBRARY_NUMERICS --warm-start\` in an empty cache, timed end to end (scene,
+packing, three runs, fits, library and plots). These are the library's numerics without its spin-up of 2 rev, each
+later point warm-started from the one before; at 0.25 mm the spin-up moved C15 by 3 % at most (README "Benchmarks"):
 **$(printf '%.0f' "$wall") s, aim $HEADLINE_AIM_S s: $verdict.** Particle-steps
 per second of the whole command: $(awk -F, -v w="$wall" '{ printf "%.3g", $8 / w }' <<<"$line"). $compared
 

@@ -65,7 +65,7 @@ int NeighbourList::list_particle(const Particles& p, int i, const NeighbourRange
     const double ox = xi - nb[k].sx, oy = yi - nb[k].sy, oz = zi - nb[k].sz;
     for (int j = nb[k].begin; j < nb[k].end; ++j) {
       const double dx = ox - p.x[j], dy = oy - p.y[j], dz = oz - p.z[j];
-      if (dx * dx + dy * dy + dz * dz >= r2max || j == i) continue;
+      if (j <= i || dx * dx + dy * dy + dz * dz >= r2max) continue;
       if (out) out[count] = j;
       ++count;
     }

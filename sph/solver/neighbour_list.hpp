@@ -1,6 +1,7 @@
 #pragma once
-// Verlet lists with a skin (DESIGN.md §7 idea 6). Each particle lists its neighbours within the kernel support plus
-// a skin, found through the cell grid; the list stays valid until some particle has moved half the skin since it was
+// Verlet lists with a skin (DESIGN.md §7 idea 6). Each particle lists the neighbours that follow it in the sort order
+// within the kernel support plus a skin, found through the cell grid, so that every pair is listed once, by the
+// particle of the pair that comes first (the rate evaluation gives both their terms); the list stays valid until some particle has moved half the skin since it was
 // built, so the cell sort and the 5 x 5 x 5 cell search run once every so many steps, and the pair loop tests only
 // candidates that are nearly all in reach ((2h / (2h + skin))^3 of them, 75 % for a skin of 0.2 h, against 27 % of
 // the particles of the cells). A skin of 0 rebuilds at every step, which is the plain cell search.
@@ -56,8 +57,8 @@ class NeighbourList {
   // Wraps the periodic coordinates into the box; true when some pair within the support may be missing from the list
   // (a particle moved half the skin since the build, or the list was invalidated).
   bool wrap_and_check(Particles& p, int threads);
-  // Sorts the particles by cell (all carried arrays move with them) and lists the neighbours of this rank's
-  // particles [first(), last()), those of its slab of cells.
+  // Sorts the particles by cell (all carried arrays move with them) and lists the later neighbours (j > i) of this
+  // rank's particles [first(), last()), those of its slab of cells.
   void rebuild(Particles& p, const RankSplit& ranks, int threads);
   // The positions at the last build, which with the particles' order (sorted then) define the list: a checkpoint
   // keeps them, so that a resumed run rebuilds the same list and repeats the uninterrupted one bit for bit.

@@ -9,7 +9,7 @@
 namespace tsesim::sph {
 
 // The ranks of the solver communicator: all of them, or one alone when a campaign runs one simulation per rank.
-RankSplit::RankSplit() : ranks_(solver_size()), rank_(solver_rank()), counts_(ranks_), displs_(ranks_) {}
+RankSplit::RankSplit() : ranks_(solver_size()), rank_(solver_rank()) {}
 
 std::pair<int, int> RankSplit::cells_of(const CellGrid& grid, int rank) const {
   if (ranks_ == 1) return {0, grid.cells()};
@@ -26,24 +26,6 @@ std::pair<int, int> RankSplit::cells_of(const CellGrid& grid, int rank) const {
     return lo;
   };
   return {boundary(rank), boundary(rank + 1)};
-}
-
-void RankSplit::gather(const CellGrid& grid, std::span<std::vector<double>* const> fields) {
-  if (ranks_ == 1) return;
-  const std::size_t n = fields.front()->size(), k = fields.size();
-  buffer_.resize(k * n);
-  for (int r = 0; r < ranks_; ++r) {
-    const auto [c0, c1] = cells_of(grid, r);
-    displs_[r] = static_cast<int>(k) * grid.begin(c0);
-    counts_[r] = static_cast<int>(k) * (grid.begin(c1) - grid.begin(c0));
-  }
-  const auto [c0, c1] = own_cells(grid);
-  for (int i = grid.begin(c0); i < grid.begin(c1); ++i)
-    for (std::size_t f = 0; f < k; ++f) buffer_[k * static_cast<std::size_t>(i) + f] = (*fields[f])[i];
-  MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, buffer_.data(), counts_.data(), displs_.data(), MPI_DOUBLE,
-                 solver_communicator());
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t f = 0; f < k; ++f) (*fields[f])[i] = buffer_[k * i + f];
 }
 
 bool RankSplit::any(bool flag) const {

@@ -1,6 +1,9 @@
 // The rate evaluation: continuity (Eq. 3.9), momentum with artificial pressure and Morris viscosity
-// (Eq. 3.11), Tait EoS (Eqs. 3.12-3.13) and the wall terms. Each particle gathers from its neighbours
-// (every pair is visited from both sides), so threads never write to the same particle.
+// (Eq. 3.11), Tait EoS (Eqs. 3.12-3.13) and the wall terms. Each pair is evaluated once, from the particle that comes
+// first in the sort order (neighbour_list.hpp), and gives both particles their terms: the pair terms are symmetric
+// or antisymmetric in i and j but for their own densities and pressures, which both are at hand. A thread adds the
+// terms into its own block of pair sums, so threads never write to the same memory; the blocks (and the ranks'
+// partial sums) are added up after the loop.
 #include <omp.h>
 
 #include <Eigen/Geometry>
@@ -8,7 +11,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <span>
 
 #include "sph/solver/simulation.hpp"
 
@@ -55,14 +57,12 @@ void Simulation::evaluate_rates_with() {
   const double diff_scale = 2.0 * nm.density_diffusion_delta * h_ * fl.sound_speed * mass_;
   const double eps_neg = nm.ap_eps_negative, eps_pos = nm.ap_eps_positive;
   const int ap_n = nm.ap_exponent;
-  const double gx = s_.body_force.x(), gy = s_.body_force.y(), gz = s_.body_force.z();
   const std::size_t nwall = s_.walls.size();
   const double r0 = nm.repulsion_r0_over_dx * nm.dx;
   const double p_bg = fl.background_pressure;
   const bool tensile_control = nm.tensile_instability_control;
   const double rep_scale = fl.sound_speed * fl.sound_speed / h;
   const double t = t_;
-  const double shift_scale = -4.0 * h_ * s_.numerics.shifting_speed * dt_, max_shift = kMaxShiftOverDx * nm.dx;
   const NearestImage image = list_.image();
   std::fill(wall_scratch_.begin(), wall_scratch_.end(), 0.0);
   std::array<Vec3, kMaxWalls> spin, axis_point, axis_dir;
@@ -71,19 +71,21 @@ void Simulation::evaluate_rates_with() {
     axis_dir[w] = s_.walls[w]->axis_direction();
     spin[w] = s_.walls[w]->angular_speed() * axis_dir[w];
   }
+  const std::size_t width = Shift ? kPairSumsShifted : kPairSums;
   double pairs = 0.0;
   long inside = 0;
 
 #pragma omp parallel reduction(+ : pairs, inside) num_threads(threads_)
   {
     double* wacc = wall_scratch_.data() + static_cast<std::size_t>(omp_get_thread_num()) * nwall * kWallSums;
+    double* const sums = pair_sums_.data() + static_cast<std::size_t>(omp_get_thread_num()) * p.size() * width;
 #pragma omp for schedule(static)
     for (int i = list_.first(); i < list_.last(); ++i) {
       const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
       const double vxi = p.vtx[i], vyi = p.vty[i], vzi = p.vtz[i];
       const double rhoi = p.rhot[i], pi = p.p[i], inv_rhoi = inv_rho[i];
       const double pri = pr[i];
-      const double ri = pri < 0.0 ? eps_neg * -pri : 0.0;
+      const double ri = eps_neg * std::max(-pri, 0.0);
       // Tensile instability control (Sun et al. 2017): under tension the pressure gradient takes the difference
       // form, which cannot pull particles together; its ghost across a wall has the particle's own pressure, so
       // the wall pushes nothing (the repulsion still keeps the particle out). The wall still carries the
@@ -103,33 +105,46 @@ void Simulation::evaluate_rates_with() {
         K::wf(q, wq, fq);
         const double F = fscale * fq;
         const double dvx = vxi - p.vtx[j], dvy = vyi - p.vty[j], dvz = vzi - p.vtz[j];
-        drho += m * (dvx * dx + dvy * dy + dvz * dz) * F;
-        if constexpr (Diffuse) diff += (rhoi - p.rhot[j]) * inv_rho[j] * F;
-        const double prj = pr[j];
-        // Artificial pressure (Monaghan 2000): R (W(r)/W(dx))^n against particle clumping.
-        double R;
-        if (pri >= 0.0 && prj >= 0.0) {
-          R = eps_pos * (pri + prj);
-        } else {
-          R = ri + (prj < 0.0 ? eps_neg * -prj : 0.0);
+        double* const sj = sums + static_cast<std::size_t>(j) * width;
+        // (v_i - v_j).(x_i - x_j) is the same seen from j.
+        const double dr = m * (dvx * dx + dvy * dy + dvz * dz) * F;
+        drho += dr;
+        sj[0] += dr;
+        if constexpr (Diffuse) {
+          const double rhoj = p.rhot[j];
+          diff += (rhoi - rhoj) * inv_rho[j] * F;
+          sj[0] += diff_scale * (rhoj - rhoi) * inv_rhoi * F;
         }
+        const double prj = pr[j], pj = p.p[j];
+        // Artificial pressure (Monaghan 2000): R (W(r)/W(dx))^n against particle clumping.
+        const double rj = eps_neg * std::max(-prj, 0.0);
+        const double R = pri >= 0.0 && prj >= 0.0 ? eps_pos * (pri + prj) : ri + rj;
         const double fab = wq * inv_w_dx;
         double fn = fab;
         for (int e = 1; e < ap_n; ++e) fn *= fab;
-        const double cp =
-            -m * (difference ? (p.p[j] - pi) * inv_rhoi * inv_rho[j] : pri + prj + R * fn) * F;
-        const double cv = m_eta2 * inv_rhoi * inv_rho[j] * F;
-        ax += cp * dx + cv * dvx;
-        ay += cp * dy + cv * dvy;
-        az += cp * dz + cv * dvz;
+        const double inv_rhoij = inv_rhoi * inv_rho[j];
+        const double sum_form = -m * (pri + prj + R * fn) * F;
+        const double difference_form = -m * (pj - pi) * inv_rhoij * F;
+        const double cpi = difference ? difference_form : sum_form;
+        const double cpj = tensile_control && pj < 0.0 ? -difference_form : sum_form;
+        const double cv = m_eta2 * inv_rhoij * F;
+        ax += cpi * dx + cv * dvx;
+        ay += cpi * dy + cv * dvy;
+        az += cpi * dz + cv * dvz;
+        sj[1] -= cpj * dx + cv * dvx;
+        sj[2] -= cpj * dy + cv * dvy;
+        sj[3] -= cpj * dz + cv * dvz;
         if constexpr (Shift) {
-          const double cs = m * inv_rho[j] * F;
-          sx += cs * dx;
-          sy += cs * dy;
-          sz += cs * dz;
+          const double csi = m * inv_rho[j] * F, csj = m * inv_rhoi * F;
+          sx += csi * dx;
+          sy += csi * dy;
+          sz += csi * dz;
+          sj[4] -= csj * dx;
+          sj[5] -= csj * dy;
+          sj[6] -= csj * dz;
         }
       }
-      pairs += static_cast<double>(count);
+      pairs += 2.0 * static_cast<double>(count);  // the interactions the particles feel: each pair acts on both
 
       // Walls: one query per particle per wall, which describes the solid in reach as disjoint pieces
       // (a plane, or two perpendicular planes next to an edge); a particle near two walls gets both.
@@ -216,24 +231,19 @@ void Simulation::evaluate_rates_with() {
         }
       }
       if constexpr (Diffuse) drho += diff_scale * diff;
-      p.drho[i] = drho;
+      double* const si = sums + static_cast<std::size_t>(i) * width;
+      si[0] += drho;
+      si[1] += ax;
+      si[2] += ay;
+      si[3] += az;
       if constexpr (Shift) {
-        // Bounded, as the repulsion is: a particle pressed into a sub-spacing gap moves a little per step.
-        const double norm = shift_scale * std::sqrt(sx * sx + sy * sy + sz * sz);
-        const double cut = std::abs(norm) > max_shift ? max_shift / std::abs(norm) : 1.0;
-        shift_x_[i] = shift_scale * cut * sx;
-        shift_y_[i] = shift_scale * cut * sy;
-        shift_z_[i] = shift_scale * cut * sz;
+        si[4] += sx;
+        si[5] += sy;
+        si[6] += sz;
       }
-      p.ax[i] = ax + gx;
-      p.ay[i] = ay + gy;
-      p.az[i] = az + gz;
     }
   }
-  {
-    std::array<std::vector<double>*, 7> fields{&p.drho, &p.ax, &p.ay, &p.az, &shift_x_, &shift_y_, &shift_z_};
-    ranks_.gather(list_.grid(), std::span(fields.data(), Shift ? 7 : 4));
-  }
+  add_up_pair_sums<Shift>();
   double counters[2] = {pairs, static_cast<double>(inside)};
   ranks_.sum(counters, 2);
   pairs_ += counters[0];
@@ -249,6 +259,47 @@ void Simulation::evaluate_rates_with() {
     wall_force_[w] = Vec3(sums[0], sums[1], sums[2]);
     wall_torque_[w] = sums[3];
     wall_torque_parts_[w] = {sums[4], sums[5]};
+  }
+}
+
+// The threads' blocks are added into the first, then the ranks' partial sums, and the rates are taken from the total;
+// every block is left zeroed for the next evaluation.
+template <bool Shift>
+void Simulation::add_up_pair_sums() {
+  auto& p = p_;
+  const std::size_t width = Shift ? kPairSumsShifted : kPairSums, block = p.size() * width;
+  double* const total = pair_sums_.data();
+  const std::size_t blocks = pair_sums_.size() / std::max<std::size_t>(1, block);
+  if (blocks > 1) {
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (long k = 0; k < static_cast<long>(block); ++k)
+      for (std::size_t b = 1; b < blocks; ++b) {
+        total[k] += total[b * block + k];
+        total[b * block + k] = 0.0;
+      }
+  }
+  ranks_.sum(total, static_cast<int>(block));
+
+  const double gx = s_.body_force.x(), gy = s_.body_force.y(), gz = s_.body_force.z();
+  const double shift_scale = -4.0 * h_ * s_.numerics.shifting_speed * dt_;
+  const double max_shift = kMaxShiftOverDx * s_.numerics.dx;
+  const long n = static_cast<long>(p.size());
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (long i = 0; i < n; ++i) {
+    double* const s = total + static_cast<std::size_t>(i) * width;
+    p.drho[i] = s[0];
+    p.ax[i] = s[1] + gx;
+    p.ay[i] = s[2] + gy;
+    p.az[i] = s[3] + gz;
+    if constexpr (Shift) {
+      // Bounded, as the repulsion is: a particle pressed into a sub-spacing gap moves a little per step.
+      const double norm = shift_scale * std::sqrt(s[4] * s[4] + s[5] * s[5] + s[6] * s[6]);
+      const double cut = std::abs(norm) > max_shift ? max_shift / std::abs(norm) : 1.0;
+      shift_x_[i] = shift_scale * cut * s[4];
+      shift_y_[i] = shift_scale * cut * s[5];
+      shift_z_[i] = shift_scale * cut * s[6];
+    }
+    std::fill(s, s + width, 0.0);
   }
 }
 

@@ -91,6 +91,7 @@ Simulation::Simulation(Setup setup)
   inv_rho_.assign(n, 0.0);
   if (s_.numerics.shifting_speed > 0.0)
     for (auto* a : {&shift_x_, &shift_y_, &shift_z_}) a->assign(n, 0.0);
+  pair_sums_.assign(static_cast<std::size_t>(threads_) * n * (shift_x_.empty() ? kPairSums : kPairSumsShifted), 0.0);
   start_from_state();
 }
 

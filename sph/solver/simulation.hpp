@@ -119,6 +119,8 @@ class Simulation {
   void start_from_state();
   template <class K, bool Diffuse, bool Shift>
   void evaluate_rates_with();
+  template <bool Shift>
+  void add_up_pair_sums();
   void check_stability();
   void hold_volume();
   std::array<double, 12> fingerprint() const;
@@ -140,6 +142,10 @@ class Simulation {
   std::vector<TorqueParts> wall_torque_parts_;
   static constexpr int kWallSums = 6;  // force (3), torque, its viscous and background parts
   std::vector<double> wall_scratch_;   // per-thread wall sums
+  // Per-thread sums of each particle's terms, interleaved (drho, a, and with shifting the shift sum, padded to one
+  // cache line) so that the write to the pair's second particle touches one line; zero between evaluations.
+  static constexpr std::size_t kPairSums = 4, kPairSumsShifted = 8;
+  std::vector<double> pair_sums_;
   std::vector<double> pr_, inv_rho_;  // p/rho^2 and 1/rho of the current evaluation
   std::vector<double> shift_x_, shift_y_, shift_z_;  // the next step's particle shifts [m]; empty when off
 };

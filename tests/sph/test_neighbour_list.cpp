@@ -41,14 +41,16 @@ Particles random_particles(const Box& b, int n, std::mt19937& rng) {
   return p;
 }
 
-// Every pair closer than the support through the nearest periodic image, found by brute force, is in the list.
-void expect_list_holds_every_pair(const NeighbourList& list, const Particles& p) {
+// Every pair closer than the support through the nearest periodic image, found by brute force, is in the list once:
+// in the list of the pair's first particle, not in the second's (the rate evaluation would count it twice).
+void expect_list_holds_every_pair_once(const NeighbourList& list, const Particles& p) {
   const auto len = mixed_box().length();
   for (int i = list.first(); i < list.last(); ++i) {
     const std::set<int> listed(list.begin(i), list.end(i));
-    ASSERT_EQ(listed.count(i), 0u) << "particle " << i << " lists itself";
-    for (int j = 0; j < static_cast<int>(p.size()); ++j) {
-      if (j == i) continue;
+    ASSERT_EQ(listed.size(), static_cast<std::size_t>(list.end(i) - list.begin(i))) << "particle " << i << " lists a neighbour twice";
+    ASSERT_TRUE(listed.empty() || *listed.begin() > i) << "particle " << i << " lists " << *listed.begin()
+                                                       << ", which comes before it";
+    for (int j = i + 1; j < static_cast<int>(p.size()); ++j) {
       double d[3] = {p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]};
       for (int a : {0, 2}) d[a] -= len[a] * std::round(d[a] / len[a]);
       if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < kSupport * kSupport) {
@@ -58,7 +60,7 @@ void expect_list_holds_every_pair(const NeighbourList& list, const Particles& p)
   }
 }
 
-TEST(NeighbourList, HoldsEveryPairInReachUntilAParticleHasMovedHalfTheSkin) {
+TEST(NeighbourList, HoldsEveryPairInReachOnceUntilAParticleHasMovedHalfTheSkin) {
   std::mt19937 rng(7);
   const Box box = mixed_box();
   Particles p = random_particles(box, 900, rng);
@@ -67,7 +69,7 @@ TEST(NeighbourList, HoldsEveryPairInReachUntilAParticleHasMovedHalfTheSkin) {
   list.rebuild(p, RankSplit(), 1);
   ASSERT_EQ(list.first(), 0);
   ASSERT_EQ(list.last(), 900);
-  expect_list_holds_every_pair(list, p);
+  expect_list_holds_every_pair_once(list, p);
 
   // Every particle moves 0.45 skin in a random direction (walls aside: y may leave the box, which only the walls
   // prevent), some of them across a periodic boundary.
@@ -83,7 +85,7 @@ TEST(NeighbourList, HoldsEveryPairInReachUntilAParticleHasMovedHalfTheSkin) {
     EXPECT_TRUE(p.x[i] >= box.lo.x() && p.x[i] < box.hi.x()) << "x not wrapped into the period: " << p.x[i];
     EXPECT_TRUE(p.z[i] >= box.lo.z() && p.z[i] < box.hi.z()) << "z not wrapped into the period: " << p.z[i];
   }
-  expect_list_holds_every_pair(list, p);
+  expect_list_holds_every_pair_once(list, p);
 
   // One particle going on by a whole skin, which leaves it at least 0.55 skin from where it was, uses it up.
   p.x[17] += kSkin;
