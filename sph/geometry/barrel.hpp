@@ -40,6 +40,7 @@ class BarrelWall final : public Wall {
   std::string name() const override { return "barrel"; }
   WallSample sample(const Vec3& x, double t) const override;
   double accurate_within() const override;
+  double max_surface_speed() const override { return 0.0; }
   const FigureEightBore& bore() const { return bore_; }
 
  private:

@@ -3,6 +3,7 @@
 // Both screws turn the same way at angular speed 2πn. Sense: clockwise seen from +z (Ω_z = −2πn), so that a
 // right-handed element conveys towards +z. The Wall interface reports this as axis_direction() = −z with a
 // positive angular_speed() = 2πn, so torque about axis_direction() times angular_speed() is the power input.
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -27,6 +28,7 @@ class ScrewWall : public Wall {
   Vec3 axis_point() const override { return {motion_.axis.x(), motion_.axis.y(), 0.0}; }
   Vec3 axis_direction() const override { return -Vec3::UnitZ(); }
   double angular_speed() const override { return -motion_.omega_z; }
+  double max_surface_speed() const override { return std::abs(motion_.omega_z) * profile_->tip_radius(); }
 
   // Whether x lies inside the screw at time t (cheap: one 2-D test in x's own cross-section).
   virtual bool solid_contains(const Vec3& x, double t) const = 0;

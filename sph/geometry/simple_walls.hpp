@@ -13,6 +13,7 @@ class PlaneWall final : public Wall {
   std::string name() const override { return name_; }
   WallSample sample(const Vec3& x, double t) const override;
   double accurate_within() const override;
+  double max_surface_speed() const override { return 0.0; }
 
  private:
   std::string name_;
@@ -32,6 +33,7 @@ class CylinderWall final : public Wall {
   Vec3 axis_point() const override { return point_; }
   Vec3 axis_direction() const override { return dir_; }
   double angular_speed() const override { return omega_; }
+  double max_surface_speed() const override { return 0.0; }
 
  private:
   std::string name_;

@@ -1,7 +1,7 @@
 #pragma once
 // The one interface through which the SPH solver sees a solid: for a point and a time, the signed distance
-// to the wall surface, the unit normal and the wall's velocity there. Walls are queried once per particle
-// per step (never per pair), so a virtual call here costs nothing that matters.
+// to the wall surface, the unit normal and the wall's velocity there. Walls are queried at most once per
+// particle per step (never per pair), so a virtual call here costs nothing that matters.
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -64,6 +64,10 @@ class Wall {
   virtual Vec3 axis_direction() const { return Vec3::UnitZ(); }
   // Angular speed about axis_direction() [rad/s]; 0 for a fixed wall.
   virtual double angular_speed() const { return 0.0; }
+  // The fastest the surface moves through space [m/s], so that the distance from a fixed point changes no faster: 0
+  // for a surface that slides along itself (a plane moving in its plane, a cylinder turning about its axis). The
+  // solver skips the queries of particles that cannot have come within reach since the last one.
+  virtual double max_surface_speed() const = 0;
   // Whether the solid has sharp edges that pieces() describes; set-up builds the edge tables only then.
   virtual bool has_edges() const { return false; }
   // The solid within `reach` of x as at most kMaxWallPieces disjoint pieces, written to `out`; returns how

@@ -127,6 +127,8 @@ void Simulation::load_checkpoint(const std::filesystem::path& path) {
     // The run goes on exactly, only not bit for bit as the uninterrupted one (sums in another order).
     list_.invalidate();
   }
+  // The clearances were taken at other positions: the next evaluation queries every wall.
+  clearances_valid_ = false;
   for (std::size_t w = 0; w < wall_force_.size(); ++w) {
     const double fx = r.get<double>(), fy = r.get<double>(), fz = r.get<double>();
     wall_force_[w] = Vec3(fx, fy, fz);

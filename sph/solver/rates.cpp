@@ -72,10 +72,18 @@ void Simulation::evaluate_rates_with() {
     spin[w] = s_.walls[w]->angular_speed() * axis_dir[w];
   }
   const std::size_t width = Shift ? kPairSumsShifted : kPairSums;
-  double pairs = 0.0;
+  // Skipping a far wall (wall_clearance_): a particle has moved less than half the skin since the list was built, and
+  // at most that again between the build and the clearances' evaluation (a resumed checkpoint's list was built
+  // before it); the surface has moved max_surface_speed() times the time since. Twice that is kept as margin for the
+  // wall's tabulated distance, which follows the true one to a small fraction of it.
+  const bool keep_clearances = !wall_clearance_.empty(), skip_far = keep_clearances && clearances_valid_;
+  std::array<double, kMaxWalls> far;
+  for (std::size_t w = 0; w < nwall; ++w)
+    far[w] = 2.0 * ((list_.radius() - list_.support()) + s_.walls[w]->max_surface_speed() * (t - clearance_time_));
+  double pairs = 0.0, queries = 0.0;
   long inside = 0;
 
-#pragma omp parallel reduction(+ : pairs, inside) num_threads(threads_)
+#pragma omp parallel reduction(+ : pairs, queries, inside) num_threads(threads_)
   {
     double* wacc = wall_scratch_.data() + static_cast<std::size_t>(omp_get_thread_num()) * nwall * kWallSums;
     double* const sums = pair_sums_.data() + static_cast<std::size_t>(omp_get_thread_num()) * p.size() * width;
@@ -146,12 +154,18 @@ void Simulation::evaluate_rates_with() {
       }
       pairs += 2.0 * static_cast<double>(count);  // the interactions the particles feel: each pair acts on both
 
-      // Walls: one query per particle per wall, which describes the solid in reach as disjoint pieces
-      // (a plane, or two perpendicular planes next to an edge); a particle near two walls gets both.
+      // Walls: one query per particle per wall not known to be out of reach, which describes the solid in reach
+      // as disjoint pieces (a plane, or two perpendicular planes next to an edge); a particle near two walls gets
+      // both.
       const Vec3 xv(xi, yi, zi), vi(vxi, vyi, vzi);
+      double* const clearance = keep_clearances ? wall_clearance_.data() + static_cast<std::size_t>(i) * nwall : nullptr;
       for (std::size_t w = 0; w < nwall; ++w) {
+        if (skip_far && clearance[w] > far[w]) continue;
+        queries += 1.0;
         geometry::WallPiece pc[geometry::kMaxWallPieces];
         const int npc = s_.walls[w]->pieces(xv, t, 2.0 * h, pc);
+        if (keep_clearances && !skip_far)
+          clearance[w] = npc == 0 ? s_.walls[w]->sample(xv, t).distance - 2.0 * h : 0.0;
         if (npc == 0) continue;
         // The repulsion and the count of particles inside the solid go by the nearest piece only, so that
         // a root split into two pieces at a disc joint does not push twice.
@@ -244,10 +258,15 @@ void Simulation::evaluate_rates_with() {
     }
   }
   add_up_pair_sums<Shift>();
-  double counters[2] = {pairs, static_cast<double>(inside)};
-  ranks_.sum(counters, 2);
+  double counters[3] = {pairs, static_cast<double>(inside), queries};
+  ranks_.sum(counters, 3);
   pairs_ += counters[0];
   inside_solid_ = static_cast<long>(counters[1]);
+  wall_queries_ += counters[2];
+  if (keep_clearances && !skip_far) {
+    clearances_valid_ = true;
+    clearance_time_ = t;
+  }
   const int threads = static_cast<int>(wall_scratch_.size() / std::max<std::size_t>(1, nwall * kWallSums));
   for (std::size_t w = 0; w < nwall; ++w) {
     double sums[kWallSums] = {};

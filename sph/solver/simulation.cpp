@@ -91,6 +91,7 @@ Simulation::Simulation(Setup setup)
   inv_rho_.assign(n, 0.0);
   if (s_.numerics.shifting_speed > 0.0)
     for (auto* a : {&shift_x_, &shift_y_, &shift_z_}) a->assign(n, 0.0);
+  if (list_.radius() > list_.support()) wall_clearance_.assign(n * s_.walls.size(), 0.0);
   pair_sums_.assign(static_cast<std::size_t>(threads_) * n * (shift_x_.empty() ? kPairSums : kPairSumsShifted), 0.0);
   start_from_state();
 }
@@ -118,9 +119,14 @@ void Simulation::start_from_state() {
   p_.vty = p_.vy;
   p_.vtz = p_.vz;
   p_.rhot = p_.rho;
-  list_.rebuild(p_, ranks_, threads_);
+  rebuild_list();
   evaluate_rates();
   last_kinetic_ = kinetic_energy();
+}
+
+void Simulation::rebuild_list() {
+  list_.rebuild(p_, ranks_, threads_);
+  clearances_valid_ = false;
 }
 
 void Simulation::step() {
@@ -152,7 +158,7 @@ void Simulation::step() {
     }
   }
   t_ += dt;
-  if (list_.wrap_and_check(p_, threads_)) list_.rebuild(p_, ranks_, threads_);
+  if (list_.wrap_and_check(p_, threads_)) rebuild_list();
   evaluate_rates();  // Eqs. 3.18-3.20 at t + dt
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (long i = 0; i < n; ++i) {

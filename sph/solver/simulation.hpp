@@ -102,6 +102,8 @@ class Simulation {
   double particle_steps() const { return static_cast<double>(step_) * static_cast<double>(p_.size()); }
   // Neighbour list builds since construction (one at the start, then one whenever the skin is used up).
   long neighbour_list_builds() const { return list_.rebuilds(); }
+  // Wall queries (one particle, one wall) since construction; without a skin one per particle, wall and step.
+  double wall_queries() const { return wall_queries_; }
 
   // A warm start (DESIGN.md §7 idea 5): the particles and time of `source`, a simulation of the same scene and
   // numerics, under this one's body force, from which the next steps go on as from a start; the step count and work
@@ -114,6 +116,7 @@ class Simulation {
 
  private:
   void evaluate_rates();
+  void rebuild_list();
   // A start from the particles' state: the predicted values of the first step equal it, the lists and rates are
   // built from it.
   void start_from_state();
@@ -147,6 +150,12 @@ class Simulation {
   static constexpr std::size_t kPairSums = 4, kPairSumsShifted = 8;
   std::vector<double> pair_sums_;
   std::vector<double> pr_, inv_rho_;  // p/rho^2 and 1/rho of the current evaluation
+  // How far beyond the kernel's reach each particle was from each wall [m] at the first evaluation after the list was
+  // built (clearance_time_); until the next build a particle moves less than half the skin, so a wall farther than that
+  // plus its surface's travel is still out of reach and is not queried. Kept only with a skin.
+  std::vector<double> wall_clearance_;
+  double clearance_time_ = 0.0, wall_queries_ = 0.0;
+  bool clearances_valid_ = false;
   std::vector<double> shift_x_, shift_y_, shift_z_;  // the next step's particle shifts [m]; empty when off
 };
 
