@@ -12,7 +12,7 @@ section_headline() {
   rm -rf "$dir"
   mkdir -p "$dir/runs" "$dir/shipped/runs"
   cp -f "$REPO"/configs/library/runs/nano16/C15_*.json "$dir/shipped/runs/"
-  bench_note "headline: C15 at dx = 0.15 mm from an empty cache on 2 threads (sitting 24, from rest and before the pair terms were evaluated once: 7,204 s)"
+  bench_note "headline: C15 at dx = 0.15 mm from an empty cache on 2 threads (sitting 25: 1,588 s)"
   t0=$(now_s)
   if ! ELEMENT_THREADS=2 ELEMENT_NUMERICS="$ELEMENT_LIBRARY_NUMERICS --warm-start" \
     element_c15_calibrate 0.15 "$dir" new "" >"$dir/calibrate.log" 2>&1; then
