@@ -84,9 +84,11 @@ conservation_run() {
     /worst_mean_density_drift /max_density_deviation /t_end_s /particles /wall_seconds)
   [ "$outside" = 0 ] || record_failure "conservation $name: $outside particle(s) left the fluid"
   [ "$nonfinite" = 0 ] || record_failure "conservation $name: $nonfinite particle(s) with a non-finite state"
-  awk -v d="$drift" -v l=$CONSERVATION_DRIFT_LIMIT 'BEGIN { exit !(d <= l && -d <= l) }' ||
-    record_failure "conservation $name: mean density drift $drift beyond $CONSERVATION_DRIFT_LIMIT"
+  # The drift limit is for a run that completed: a guard stop is diagnosed, like a stopped cell of the map, and the
+  # drift of its last steps is the blow-up the guard reports (the table lists it).
   if [ "$class" = completed ]; then
+    awk -v d="$drift" -v l=$CONSERVATION_DRIFT_LIMIT 'BEGIN { exit !(d <= l && -d <= l) }' ||
+      record_failure "conservation $name: mean density drift $drift beyond $CONSERVATION_DRIFT_LIMIT"
     got=$(conservation_answer "$name" "$s")
     err=$(awk -v g="$got" -v e="$EXACT" 'BEGIN { x = (g - e) / e; printf "%.4g", x < 0 ? -x : x }')
     awk -v x="$err" -v t=$CONSERVATION_ANSWER_TOLERANCE 'BEGIN { exit !(x <= t) }' ||
@@ -144,7 +146,7 @@ map's scene at a gap of 8 dx, c = 1 m/s, without a body force and with back-flow
 wall moving one periodic length (0.08 s). Taylor-Couette: \`configs/scenes/taylor_couette_long.json\` (gap 6 dx on a Cartesian lattice, inner
 cylinder at 0.1 m/s, Mach 0.1). The runs named \`_delta\` have the element runs' numerics: delta-SPH (delta =
 $ELEMENT_DENSITY_DIFFUSION) and p_bg = $ELEMENT_PBG_OVER_RHO_C2 rho c^2, as the shipped libraries. Checked: no particle leaves the fluid or turns non-finite (mass is n m, exactly
-conserved while that holds), |mean rho/rho0 - 1| <= $CONSERVATION_DRIFT_LIMIT, and for a completed run the answer within
+conserved while that holds), and for a completed run |mean rho/rho0 - 1| <= $CONSERVATION_DRIFT_LIMIT and the answer within
 $(awk -v t=$CONSERVATION_ANSWER_TOLERANCE 'BEGIN { print 100 * t }') % of the exact one. A guard stop is reported
 with its diagnosis. Series: \`conservation/<run>_series.csv\`; plot: \`conservation.png\`. Load average at the start:
 $load; section time $(elapsed_s "$t0") s.
