@@ -14,6 +14,7 @@
 
 #include "app/command.hpp"
 #include "app/element_numerics_options.hpp"
+#include "app/gap_model_options.hpp"
 #include "app/numerics_preset.hpp"
 #include "calib/calibration_plots.hpp"
 #include "calib/element_point_runner.hpp"
@@ -74,6 +75,7 @@ class CalibrateCommand : public Command {
         ->check(CLI::Range(0.0, 1.0));
     sub.add_option("--shifting", shifting_, std::string(kShiftingHelp) + " (a run input)")->check(CLI::Range(0.0, 10.0));
     sub.add_flag("--tensile-control,!--no-tensile-control", tensile_control_, std::string(kTensileControlHelp) + " (a run input)");
+    add_gap_model_options(sub, gap_);
     sub.add_option("--element-repulsion-r0-over-dx", element_r0_,
                    "Range of the wall repulsion / dx of one element, ID=R (repeatable), e.g. K60=0.125");
     sub.add_option("--max-density-deviation", max_density_deviation_,
@@ -190,6 +192,7 @@ class CalibrateCommand : public Command {
       o.density_diffusion_delta = diffusion_;
       o.shifting_over_tip_speed = shifting_;
       o.tensile_instability_control = tensile_control_;
+      o.gap = gap_;
       o.dx = (dx_of.count(id) ? dx_of.at(id) : dx_mm_) * 1e-3;
       o.dt_factor = dt_factor_;
       o.cell_length = cell_mm_ * 1e-3;
@@ -318,7 +321,7 @@ class CalibrateCommand : public Command {
     }
     folder.finish({{"machine", machine_}, {"elements", sel.library}, {"simulated", sel.simulate},
                    {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
-                   {"sound_speed_m_s", sound_speed_}, {"viscosity_Pa_s", viscosity_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"shifting_over_tip_speed", shifting_}, {"tensile_instability_control", tensile_control_}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"numerics", numerics_}, {"spin_up_rev", control_.spin_up_revolutions}, {"characteristic_runs", element_runs}, {"points", points_}, {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
+                   {"sound_speed_m_s", sound_speed_}, {"viscosity_Pa_s", viscosity_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"shifting_over_tip_speed", shifting_}, {"tensile_instability_control", tensile_control_}, {"gap_model", gap_.enabled ? sph::gap_model_json(gap_) : nlohmann::json(false)}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"numerics", numerics_}, {"spin_up_rev", control_.spin_up_revolutions}, {"characteristic_runs", element_runs}, {"points", points_}, {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
                    {"overshoot", overshoot_}, {"extra_points", extra_points_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_}, {"element_mixing_rev", element_mixing_rev_}, {"element_spin_up_rev", element_spin_up_rev_}, {"element_max_rev", element_max_rev_},
                    {"tracer_start_rev", tracer_start_rev_}, {"box_mm", box_mm_}, {"quick", quick_},
                    {"dt_factor", dt_factor_}, {"cell_length_mm", cell_mm_},
@@ -418,6 +421,7 @@ class CalibrateCommand : public Command {
   double diffusion_ = sph::ElementRunOptions{}.density_diffusion_delta;
   double shifting_ = sph::ElementRunOptions{}.shifting_over_tip_speed;
   bool tensile_control_ = false;
+  sph::GapModel gap_;
   double pbg_ = sph::ElementRunOptions{}.background_pressure;
   double max_density_deviation_ = sph::ElementRunOptions{}.max_density_deviation;
   bool hold_free_volume_ = false;

@@ -11,6 +11,7 @@
 #include "app/command.hpp"
 #include "app/element_checkpoint_folder.hpp"
 #include "app/element_numerics_options.hpp"
+#include "app/gap_model_options.hpp"
 #include "app/numerics_preset.hpp"
 #include "common/errors.hpp"
 #include "common/output.hpp"
@@ -124,6 +125,7 @@ class ElementCommand : public Command {
         ->check(CLI::Range(0.0, 1.0));
     sub.add_option("--shifting", o_.shifting_over_tip_speed, kShiftingHelp)->check(CLI::Range(0.0, 10.0));
     sub.add_flag("--tensile-control,!--no-tensile-control", o_.tensile_instability_control, kTensileControlHelp);
+    add_gap_model_options(sub, o_.gap);
     sub.add_option("--max-rev", c_.max_revolutions, "Revolutions at most (characteristic run)")->check(CLI::PositiveNumber);
     sub.add_option("--min-rev", c_.min_revolutions, "Revolutions at least before stopping on convergence")
         ->check(CLI::NonNegativeNumber);

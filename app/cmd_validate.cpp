@@ -3,11 +3,13 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
 #include "app/element_numerics_options.hpp"
+#include "app/gap_model_options.hpp"
 #include "sph/scene/validation.hpp"
 
 namespace tsesim::app {
@@ -16,7 +18,7 @@ namespace {
 class ValidateCommand : public Command {
  public:
   void configure(CLI::App& sub) override {
-    sub.add_option("case", case_, "Case: poiseuille, couette, taylor_couette, annulus (all when omitted)")
+    sub.add_option("case", case_, fmt::format("Case: {} (all when omitted)", fmt::join(sph::validation_cases(), ", ")))
         ->check(CLI::IsMember(sph::validation_cases()));
     sub.add_flag("--json", json_, "Print a JSON list of {case, measured, exact, rel_error} instead of a table");
     sub.add_option("--resolution", opt_.resolution, "Particles across the channel or gap [-]")
@@ -51,6 +53,8 @@ class ValidateCommand : public Command {
     sub.add_flag("--hold-free-volume", opt_.hold_volume,
                  "With --packed-lattice-start: particle mass rho0 V / N and sum m/rho held at V, as the element option")
         ->needs(packed);
+    sub.add_option("--gap-over-dx", opt_.gap_over_dx, "Gap width of a single gap_* case [dx]")->check(CLI::Range(0.1, 8.0));
+    add_gap_model_options(sub, opt_.gap);
     sub.add_option("--kernel", kernel_, "SPH kernel [-]")->check(CLI::IsMember({"cubic_spline", "wendland_c2"}));
   }
 
@@ -59,25 +63,31 @@ class ValidateCommand : public Command {
     std::vector<std::string> cases = case_.empty() ? sph::validation_cases() : std::vector<std::string>{case_};
     nlohmann::json out = nlohmann::json::array();
     if (!json_)
-      std::printf("%-24s %14s %14s %10s %9s %8s %10s %12s\n", "case", "measured", "exact", "rel_error",
+      std::printf("%-36s %14s %14s %10s %9s %9s %8s %10s %12s\n", "case", "measured", "exact", "rel_error", "tolerance",
                   "particles", "steps", "seconds", "psteps/s");
+    int failed = 0;
     for (const auto& c : cases) {
       for (const auto& r : sph::run_validation(c, opt_)) {
+        failed += r.passed() ? 0 : 1;
         if (json_) {
           out.push_back({{"case", r.name}, {"measured", r.measured}, {"exact", r.exact}, {"rel_error", r.rel_error},
+                         {"tolerance", r.tolerance}, {"passed", r.passed()},
                          {"quantity", r.quantity}, {"particles", r.particles}, {"steps", r.steps},
                          {"seconds", r.seconds}, {"particle_steps_per_s", r.particle_steps_per_s},
                          {"pair_interactions_per_s", r.pairs_per_s}});
         } else {
-          std::printf("%-24s %14.6e %14.6e %10.3e %9ld %8ld %10.2f %12.3e\n", r.name.c_str(), r.measured, r.exact,
-                      r.rel_error, r.particles, r.steps, r.seconds, r.particle_steps_per_s);
+          const std::string judged = r.tolerance > 0.0 ? fmt::format("{:.3g}{}", r.tolerance, r.passed() ? "" : " FAIL")
+                                                         : std::string("-");
+          std::printf("%-36s %14.6e %14.6e %10.3e %9s %9ld %8ld %10.2f %12.3e\n", r.name.c_str(), r.measured, r.exact,
+                      r.rel_error, judged.c_str(), r.particles, r.steps, r.seconds, r.particle_steps_per_s);
           std::fflush(stdout);
           spdlog::debug("{}: {}; {:.3e} pair interactions/s", r.name, r.quantity, r.pairs_per_s);
         }
       }
     }
     if (json_) std::cout << out.dump(2) << "\n";
-    return 0;
+    if (failed > 0) spdlog::error("{} result(s) outside their tolerance", failed);
+    return failed > 0 ? 1 : 0;
   }
 
  private:
@@ -87,5 +97,5 @@ class ValidateCommand : public Command {
 };
 
 }  // namespace
-TSESIM_REGISTER_COMMAND(ValidateCommand, "validate", 30, "SPH solver against exact solutions (Poiseuille, Couette, Taylor-Couette, annulus)");
+TSESIM_REGISTER_COMMAND(ValidateCommand, "validate", 30, "SPH solver against exact solutions (Poiseuille, Couette, Taylor-Couette, annulus, unresolved gaps)");
 }  // namespace tsesim::app

@@ -62,6 +62,7 @@ nlohmann::json element_run_inputs(const std::string& element, const ElementScene
   if (o.hold_free_volume) inputs["hold_free_volume"] = true;
   if (o.density_diffusion_delta > 0.0) inputs["density_diffusion_delta"] = o.density_diffusion_delta;
   if (o.shifting_over_tip_speed > 0.0) inputs["shifting_over_tip_speed"] = o.shifting_over_tip_speed;
+  if (o.gap.enabled) inputs["gap_model"] = gap_model_json(o.gap);
   if (o.tensile_instability_control) {
     inputs["tensile_instability_control"] = true;
     // The entries before the wall carried the tension of the particles that the control does not push (sitting

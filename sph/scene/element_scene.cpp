@@ -67,6 +67,7 @@ ElementScene make_element_scene(const geometry::ElementGeometry& g, const Elemen
   s.numerics.repulsion_r0_over_dx = o.repulsion_r0_over_dx;
   s.numerics.density_diffusion_delta = o.density_diffusion_delta;
   s.numerics.tensile_instability_control = o.tensile_instability_control;
+  s.numerics.gap = o.gap;
   s.numerics.shifting_speed = o.shifting_over_tip_speed * std::numbers::pi * g.machine().barrel_bore * o.speed_rps;
   s.numerics.neighbour_skin_over_h = o.neighbour_skin_over_h;
   s.guard.max_density_deviation = o.max_density_deviation;

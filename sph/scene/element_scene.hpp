@@ -47,6 +47,7 @@ struct ElementRunOptions {
   // Particle shifting (Numerics::shifting_speed) at this multiple of the screws' tip speed π D n; 0: none.
   double shifting_over_tip_speed = 0.0;
   bool tensile_instability_control = false;  // Numerics::tensile_instability_control
+  GapModel gap;                              // Numerics::gap
   // The guard's limit on max |ρ/ρ0 − 1| over all particles (GuardLimits). Not a run input: a run that finishes is the
   // same whatever its guard.
   double max_density_deviation = GuardLimits{}.max_density_deviation;

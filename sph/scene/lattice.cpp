@@ -37,12 +37,13 @@ Particles fill_lattice(const Box& box, double dx, const FluidPredicate& in_fluid
 
 Particles fill_rings(double r1, double r2, double z0, double length, double dx) {
   constexpr double kPi = 3.14159265358979323846;
-  const long rings = std::lround((r2 - r1) / dx);
+  const long rings = std::max(1L, std::lround((r2 - r1) / dx));
+  const double step = (r2 - r1) / static_cast<double>(rings);
   const long layers = std::lround(length / dx);
   Particles p;
   for (long l = 0; l < layers; ++l)
     for (long k = 0; k < rings; ++k) {
-      const double r = r1 + (k + 0.5) * dx;
+      const double r = r1 + (k + 0.5) * step;
       const long m = std::max(1L, std::lround(2.0 * kPi * r / dx));
       // Alternate rings are turned by half a spacing so that neighbouring rings do not line up.
       const double offset = (k % 2) * 0.5;

@@ -17,8 +17,9 @@ using FluidPredicate = std::function<bool(const Eigen::Vector3d&)>;
 Particles fill_lattice(const Box& box, double dx, const FluidPredicate& in_fluid);
 
 // Rings for the space between coaxial cylinders about the z axis (radii r1 < r2) over z in [z0, z0 + L):
-// radii r1 + (k + 1/2) dx, each ring evenly divided at about dx, layers at z0 + (l + 1/2) dx. Every
-// particle then starts dx/2 or more from both walls, as on a plane wall, which a cubic lattice cannot do.
+// n = round((r2 - r1)/dx) rings, at least one, at the middles of n equal strips of the gap, each ring evenly divided
+// at about dx, layers at z0 + (l + 1/2) dx. Every particle then starts half a strip from both walls, as on a plane
+// wall, which a cubic lattice cannot do.
 Particles fill_rings(double r1, double r2, double z0, double length, double dx);
 
 // Tracer labels 0 .. slabs-1 by equal slabs of the box along `axis` (0 x, 1 y, 2 z), for mixing studies.

@@ -1,11 +1,16 @@
 #include "sph/scene/validation.hpp"
 
+#include "sph/scene/gap_validation.hpp"
+#include "sph/scene/validation_support.hpp"
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <memory>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "common/errors.hpp"
 #include "sph/geometry/simple_walls.hpp"
@@ -19,77 +24,7 @@ namespace {
 
 using geometry::CylinderWall;
 using geometry::PlaneWall;
-constexpr double kPi = 3.14159265358979323846;
-
-// Shared physical set-up: a melt-like fluid (rho0 = 1000 kg/m3, eta = 0.1 Pa s) at dx = 0.1 mm. The wall
-// speed or body force is chosen for a reference velocity u_ref = 1 cm/s, so Re = u_ref W/nu <= 0.3 and the
-// default c = 1 m/s keeps Mach at 0.01, density variations well below 1e-3 and the CFL step (Eq. 3.23) above
-// the viscous one (Eq. 3.24).
-constexpr double kDx = 1.0e-4, kRho = 1000.0, kEta = 0.1, kNu = kEta / kRho, kURef = 0.01;
-constexpr int kThinLayers = 8;  // z extent in dx: the smallest periodic axis with 3 kernel supports (h = 1.2 dx)
-
-Setup base_setup(const ValidationOptions& opt) {
-  Setup s;
-  s.fluid.density = kRho;
-  s.fluid.viscosity = kEta;
-  s.fluid.sound_speed = opt.sound_speed;
-  s.fluid.background_pressure = 0.0;
-  s.numerics.dx = kDx;
-  s.numerics.kernel = opt.kernel;
-  s.numerics.wall_beta_max = opt.wall_beta_max;
-  s.numerics.repulsion_r0_over_dx = opt.repulsion_r0_over_dx;
-  s.numerics.density_diffusion_delta = opt.density_diffusion_delta;
-  s.numerics.shifting_speed = opt.shifting_speed;
-  s.numerics.tensile_instability_control = opt.tensile_instability_control;
-  s.numerics.dt_factor = opt.dt_factor;
-  return s;
-}
-
-// Runs to `t_end` and averages `sample` over the last fifth of the run, when the flow is steady.
-struct RunStats {
-  double mean = 0.0;
-  long particles = 0, steps = 0;
-  double seconds = 0.0, particle_steps_per_s = 0.0, pairs_per_s = 0.0;
-};
-
-RunStats run_and_average(Simulation& sim, double t_end, const std::function<double(const Simulation&)>& sample) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const long steps = static_cast<long>(std::ceil(t_end / sim.dt()));
-  const long average_from = steps - steps / 5;
-  double sum = 0.0;
-  long count = 0;
-  for (long k = 0; k < steps; ++k) {
-    sim.step();
-    if (k >= average_from) {
-      sum += sample(sim);
-      ++count;
-    }
-  }
-  RunStats r;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.mean = sum / static_cast<double>(count);
-  r.particles = static_cast<long>(sim.particles().size());
-  r.steps = steps;
-  r.particle_steps_per_s = sim.particle_steps() / r.seconds;
-  r.pairs_per_s = sim.pair_interactions() / r.seconds;
-  return r;
-}
-
-ValidationResult result(std::string name, std::string quantity, double measured, double exact,
-                        const RunStats& st) {
-  ValidationResult r;
-  r.name = std::move(name);
-  r.quantity = std::move(quantity);
-  r.measured = measured;
-  r.exact = exact;
-  r.rel_error = std::abs(measured - exact) / std::abs(exact);
-  r.particles = st.particles;
-  r.steps = st.steps;
-  r.seconds = st.seconds;
-  r.particle_steps_per_s = st.particle_steps_per_s;
-  r.pairs_per_s = st.pairs_per_s;
-  return r;
-}
+using namespace validation;
 
 // Relative L2 error of a velocity component over all particles against its exact value there, reported as
 // rms values so that measured and exact read as velocities; rel_error is ||u - u_exact|| / ||u_exact||.
@@ -220,7 +155,12 @@ std::vector<ValidationResult> annulus(const ValidationOptions& opt) {
 }  // namespace
 
 const std::vector<std::string>& validation_cases() {
-  static const std::vector<std::string> names{"poiseuille", "couette", "taylor_couette", "annulus"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n{"poiseuille", "couette", "taylor_couette", "annulus"};
+    n.insert(n.end(), gap_validation_cases().begin(), gap_validation_cases().end());
+    n.push_back("gap");
+    return n;
+  }();
   return names;
 }
 
@@ -231,7 +171,11 @@ std::vector<ValidationResult> run_validation(const std::string& name, const Vali
   if (name == "couette") return couette(opt);
   if (name == "taylor_couette") return taylor_couette(opt);
   if (name == "annulus") return annulus(opt);
-  throw InputError(fmt::format("validation case: expected one of poiseuille, couette, taylor_couette, annulus; got \"{}\"", name));
+  if (name == "gap") return gap_validation_sweep(opt);
+  const auto& gaps = gap_validation_cases();
+  if (std::find(gaps.begin(), gaps.end(), name) != gaps.end()) return run_gap_validation(name, opt);
+  throw InputError(fmt::format("validation case: expected one of {}; got \"{}\"", fmt::join(validation_cases(), ", "),
+                               name));
 }
 
 }  // namespace tsesim::sph

@@ -32,17 +32,23 @@ struct ValidationOptions {
   double background_pressure_over_rho_c2 = 0.0035;
   // With the packed start: the particles carry the annulus' volume and Σ m/ρ is held at it (hold_lattice_volume).
   bool hold_volume = false;
+  // The gap cases (gap_validation.hpp): gap width / dx, and the gap model they run with.
+  double gap_over_dx = 1.0;
+  GapModel gap;
 };
 
 struct ValidationResult {
   std::string name;
   double measured = 0.0, exact = 0.0, rel_error = 0.0;
   std::string quantity;  // what measured and exact are, with unit
+  double tolerance = 0.0;  // the largest rel_error that passes; 0: reported, not judged
+  bool passed() const { return tolerance <= 0.0 || rel_error <= tolerance; }
   long particles = 0, steps = 0;
   double seconds = 0.0, particle_steps_per_s = 0.0, pairs_per_s = 0.0;
 };
 
-// Case names accepted by run_validation: poiseuille, couette, taylor_couette, annulus.
+// Case names accepted by run_validation: poiseuille, couette, taylor_couette, annulus, the gap cases of
+// gap_validation.hpp one at a time, and gap, all of them at every gap width of the sweep.
 const std::vector<std::string>& validation_cases();
 // Runs one case; some cases yield more than one result (poiseuille: mean velocity and profile).
 std::vector<ValidationResult> run_validation(const std::string& name, const ValidationOptions& opt);

@@ -16,6 +16,8 @@ namespace tsesim::sph {
 namespace {
 // Format 2 added the neighbour list's build positions; format 1 is still read (the runs of earlier versions resume).
 constexpr char kMagic[8] = {'T', 'S', 'E', 'S', 'P', 'H', 'C', '2'};
+// Opens the gap model's trailer: a value no shifting speed or flag takes.
+constexpr double kGapTrailer = -4.0e77;
 
 template <class T>
 void put(std::string& out, const T& v) {
@@ -88,6 +90,16 @@ void Simulation::save_checkpoint(const std::filesystem::path& path) const {
     put(out, s_.numerics.tensile_instability_control ? 1.0 : 0.0);
     for (const auto* a : {&shift_x_, &shift_y_, &shift_z_}) put_array(out, *a);
   }
+  // Then the gap model's, after the delta+-SPH trailer (which a run with the model always writes, so the two cannot be
+  // told apart by what comes first).
+  if (gap_enabled_) {
+    if (shift_x_.empty() && !s_.numerics.tensile_instability_control) {
+      put(out, 0.0);
+      put(out, 0.0);
+    }
+    put(out, kGapTrailer);
+    put(out, s_.numerics.gap.threshold_over_dx);
+  }
   write_file_atomic(path, out);
 }
 
@@ -144,6 +156,13 @@ void Simulation::load_checkpoint(const std::filesystem::path& path) {
                                  s_.numerics.tensile_instability_control ? "on" : "off"));
   for (auto* a : {&shift_x_, &shift_y_, &shift_z_})
     if (!a->empty()) r.get_array(*a);
+  const bool gap = !r.at_end() && r.get<double>() == kGapTrailer;
+  const double threshold = gap ? r.get<double>() : 0.0;
+  if (gap != gap_enabled_ || (gap && threshold != s_.numerics.gap.threshold_over_dx))
+    throw InputError(fmt::format("checkpoint {}: written with the gap model {}, this run has it {}", path.string(),
+                                 gap ? fmt::format("at {:g} dx", threshold) : std::string("off"),
+                                 gap_enabled_ ? fmt::format("at {:g} dx", s_.numerics.gap.threshold_over_dx)
+                                              : std::string("off")));
 }
 
 }  // namespace tsesim::sph

@@ -11,23 +11,76 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <type_traits>
+#include <vector>
 
 #include "sph/solver/simulation.hpp"
 
 namespace tsesim::sph {
 
+namespace {
+
+// Calls fn with std::true_type or std::false_type, so that a run option picks a compiled variant once.
+template <class Fn>
+void with_flag(bool on, Fn&& fn) {
+  if (on)
+    fn(std::true_type{});
+  else
+    fn(std::false_type{});
+}
+
+// The solid of one wall within the kernel's reach of a particle: its pieces and each piece's nearest point.
+struct WallHit {
+  std::size_t wall;
+  int count, near;
+  geometry::WallPiece piece[geometry::kMaxWallPieces];
+  geometry::WallPiece::Nearest nearest[geometry::kMaxWallPieces];
+};
+
+// Of the walls in reach, the two that face each other across the narrowest gap the model takes (gap_model.hpp), as
+// indices into `hits`, with the particle's record; false when no two do.
+bool find_gap(const WallHit* hits, std::size_t nhit, const Numerics& nm, double nu, const Vec3& x,
+              const std::array<Vec3, kMaxWalls>& axis_point, std::size_t& gap1, std::size_t& gap2, GapRecord& rec) {
+  double narrowest = std::numeric_limits<double>::infinity();
+  for (std::size_t a = 0; a < nhit; ++a)
+    for (std::size_t b = a + 1; b < nhit; ++b) {
+      const WallHit &ha = hits[a], &hb = hits[b];
+      const auto &na = ha.nearest[ha.near], &nb = hb.nearest[hb.near];
+      const GapContact c{na.distance, nb.distance, na.normal, nb.normal, ha.piece[ha.near].velocity,
+                         hb.piece[hb.near].velocity};
+      if (!is_lubrication_gap(c, nm.gap, nm.dx) || c.d1 + c.d2 >= narrowest) continue;
+      narrowest = c.d1 + c.d2;
+      gap1 = a;
+      gap2 = b;
+      rec.wall1 = ha.wall;
+      rec.wall2 = hb.wall;
+      rec.contact = c;
+    }
+  if (narrowest == std::numeric_limits<double>::infinity()) return false;
+  const GapContact& c = rec.contact;
+  rec.drag = lubrication_drag(c, nu, nm.dx);
+  rec.arm1 = x - c.d1 * c.n1 - axis_point[rec.wall1];
+  rec.arm2 = x - c.d2 * c.n2 - axis_point[rec.wall2];
+  return true;
+}
+
+}  // namespace
+
 void Simulation::evaluate_rates() {
   const bool diffuse = s_.numerics.density_diffusion_delta > 0.0, shift = !shift_x_.empty();
-  with_kernel(s_.numerics.kernel, [this, diffuse, shift](auto k) {
-    using K = decltype(k);
-    if (diffuse)
-      shift ? evaluate_rates_with<K, true, true>() : evaluate_rates_with<K, true, false>();
-    else
-      shift ? evaluate_rates_with<K, false, true>() : evaluate_rates_with<K, false, false>();
+  with_kernel(s_.numerics.kernel, [&](auto k) {
+    with_flag(diffuse, [&](auto d) {
+      with_flag(shift, [&](auto sh) {
+        with_flag(gap_enabled_, [&](auto g) {
+          evaluate_rates_with<decltype(k), decltype(d)::value, decltype(sh)::value, decltype(g)::value>();
+        });
+      });
+    });
   });
 }
 
-template <class K, bool Diffuse, bool Shift>
+template <class K, bool Diffuse, bool Shift, bool Gap>
 void Simulation::evaluate_rates_with() {
   auto& p = p_;
   const long n = static_cast<long>(p.size());
@@ -71,7 +124,7 @@ void Simulation::evaluate_rates_with() {
     axis_dir[w] = s_.walls[w]->axis_direction();
     spin[w] = s_.walls[w]->angular_speed() * axis_dir[w];
   }
-  const std::size_t width = Shift ? kPairSumsShifted : kPairSums;
+  constexpr std::size_t width = pair_sum_width(Shift, Gap), vslot = viscous_slot(Shift);
   // Skipping a far wall (wall_clearance_): a particle has moved less than half the skin since the list was built, and
   // at most that again between the build and the clearances' evaluation (a resumed checkpoint's list was built
   // before it); the surface has moved max_surface_speed() times the time since. Twice that is kept as margin for the
@@ -87,6 +140,8 @@ void Simulation::evaluate_rates_with() {
   {
     double* wacc = wall_scratch_.data() + static_cast<std::size_t>(omp_get_thread_num()) * nwall * kWallSums;
     double* const sums = pair_sums_.data() + static_cast<std::size_t>(omp_get_thread_num()) * p.size() * width;
+    std::vector<GapRecord>* const gaps = Gap ? &gap_records_[static_cast<std::size_t>(omp_get_thread_num())] : nullptr;
+    if constexpr (Gap) gaps->clear();
 #pragma omp for schedule(static)
     for (int i = list_.first(); i < list_.last(); ++i) {
       const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
@@ -99,7 +154,7 @@ void Simulation::evaluate_rates_with() {
       // the wall pushes nothing (the repulsion still keeps the particle out). The wall still carries the
       // particle's pressure: its traction is -p n whichever form moves the fluid.
       const bool difference = tensile_control && pi < 0.0;
-      double drho = 0, diff = 0, ax = 0, ay = 0, az = 0, sx = 0, sy = 0, sz = 0;
+      double drho = 0, diff = 0, ax = 0, ay = 0, az = 0, sx = 0, sy = 0, sz = 0, vx = 0, vy = 0, vz = 0;
       long count = 0;
       for (const int *jp = list_.begin(i), *jend = list_.end(i); jp != jend; ++jp) {
         const int j = *jp;
@@ -142,6 +197,15 @@ void Simulation::evaluate_rates_with() {
         sj[1] -= cpj * dx + cv * dvx;
         sj[2] -= cpj * dy + cv * dvy;
         sj[3] -= cpj * dz + cv * dvz;
+        if constexpr (Gap) {
+          // The viscous share apart, for the gap model to take out of a particle in a gap.
+          vx += cv * dvx;
+          vy += cv * dvy;
+          vz += cv * dvz;
+          sj[vslot] -= cv * dvx;
+          sj[vslot + 1] -= cv * dvy;
+          sj[vslot + 2] -= cv * dvz;
+        }
         if constexpr (Shift) {
           const double csi = m * inv_rho[j] * F, csj = m * inv_rhoi * F;
           sx += csi * dx;
@@ -159,26 +223,47 @@ void Simulation::evaluate_rates_with() {
       // both.
       const Vec3 xv(xi, yi, zi), vi(vxi, vyi, vzi);
       double* const clearance = keep_clearances ? wall_clearance_.data() + static_cast<std::size_t>(i) * nwall : nullptr;
+      WallHit hits[kMaxWalls];
+      std::size_t nhit = 0;
       for (std::size_t w = 0; w < nwall; ++w) {
         if (skip_far && clearance[w] > far[w]) continue;
         queries += 1.0;
-        geometry::WallPiece pc[geometry::kMaxWallPieces];
-        const int npc = s_.walls[w]->pieces(xv, t, 2.0 * h, pc);
+        WallHit& hit = hits[nhit];
+        hit.wall = w;
+        hit.count = s_.walls[w]->pieces(xv, t, 2.0 * h, hit.piece);
         if (keep_clearances && !skip_far)
-          clearance[w] = npc == 0 ? s_.walls[w]->sample(xv, t).distance - 2.0 * h : 0.0;
-        if (npc == 0) continue;
+          clearance[w] = hit.count == 0 ? s_.walls[w]->sample(xv, t).distance - 2.0 * h : 0.0;
+        if (hit.count == 0) continue;
         // The repulsion and the count of particles inside the solid go by the nearest piece only, so that
         // a root split into two pieces at a disc joint does not push twice.
-        geometry::WallPiece::Nearest pn[geometry::kMaxWallPieces];
-        int near = 0;
-        pn[0] = pc[0].nearest();
-        for (int k = 1; k < npc; ++k) {
-          pn[k] = pc[k].nearest();
-          if (pn[k].distance < pn[near].distance) near = k;
+        hit.near = 0;
+        hit.nearest[0] = hit.piece[0].nearest();
+        for (int k = 1; k < hit.count; ++k) {
+          hit.nearest[k] = hit.piece[k].nearest();
+          if (hit.nearest[k].distance < hit.nearest[hit.near].distance) hit.near = k;
         }
+        if (hit.nearest[hit.near].distance < 0.0) ++inside;
+        ++nhit;
+      }
+      // A particle between two facing walls closer than the threshold takes the lubrication flow's viscous terms
+      // (gap_model.hpp) instead of theirs.
+      std::size_t gap1 = nhit, gap2 = nhit;
+      if constexpr (Gap) {
+        GapRecord rec;
+        if (find_gap(hits, nhit, nm, fl.viscosity / fl.density, xv, axis_point, gap1, gap2, rec)) {
+          rec.particle = i;
+          gaps->push_back(rec);
+        }
+      }
+      for (std::size_t hi = 0; hi < nhit; ++hi) {
+        const WallHit& hit = hits[hi];
+        const std::size_t w = hit.wall;
+        const int npc = hit.count, near = hit.near;
+        const geometry::WallPiece* const pc = hit.piece;
+        const geometry::WallPiece::Nearest* const pn = hit.nearest;
         const double near_d = pn[near].distance;
         const Vec3 near_n = pn[near].normal;
-        if (near_d < 0.0) ++inside;
+        const bool across_gap = Gap && (hi == gap1 || hi == gap2);
         double* acc = wacc + w * kWallSums;
         for (int k = 0; k < npc; ++k) {
           const geometry::WallPiece& q = pc[k];
@@ -212,7 +297,7 @@ void Simulation::evaluate_rates_with() {
             push += repulsion;
             felt += repulsion;
           }
-          const double cvis = eta2 / rhoi * gv;
+          const double cvis = across_gap ? 0.0 : eta2 / rhoi * gv;
           const Vec3 a = felt - cvis * dv;
           ax += a.x();
           ay += a.y();
@@ -255,9 +340,14 @@ void Simulation::evaluate_rates_with() {
         si[5] += sy;
         si[6] += sz;
       }
+      if constexpr (Gap) {
+        si[vslot] += vx;
+        si[vslot + 1] += vy;
+        si[vslot + 2] += vz;
+      }
     }
   }
-  add_up_pair_sums<Shift>();
+  add_up_pair_sums<Shift, Gap>();
   double counters[3] = {pairs, static_cast<double>(inside), queries};
   ranks_.sum(counters, 3);
   pairs_ += counters[0];
@@ -279,14 +369,16 @@ void Simulation::evaluate_rates_with() {
     wall_torque_[w] = sums[3];
     wall_torque_parts_[w] = {sums[4], sums[5]};
   }
+  if constexpr (Gap) apply_gap_model();
 }
 
 // The threads' blocks are added into the first, then the ranks' partial sums, and the rates are taken from the total;
 // every block is left zeroed for the next evaluation.
-template <bool Shift>
+template <bool Shift, bool Gap>
 void Simulation::add_up_pair_sums() {
   auto& p = p_;
-  const std::size_t width = Shift ? kPairSumsShifted : kPairSums, block = p.size() * width;
+  constexpr std::size_t width = pair_sum_width(Shift, Gap), vslot = viscous_slot(Shift);
+  const std::size_t block = p.size() * width;
   double* const total = pair_sums_.data();
   const std::size_t blocks = pair_sums_.size() / std::max<std::size_t>(1, block);
   if (blocks > 1) {
@@ -318,8 +410,64 @@ void Simulation::add_up_pair_sums() {
       shift_y_[i] = shift_scale * cut * s[5];
       shift_z_[i] = shift_scale * cut * s[6];
     }
+    if constexpr (Gap) {
+      pair_viscous_x_[i] = s[vslot];
+      pair_viscous_y_[i] = s[vslot + 1];
+      pair_viscous_z_[i] = s[vslot + 2];
+    }
     std::fill(s, s + width, 0.0);
   }
+}
+
+// The particle's viscous acceleration along the gap becomes the lubrication flow's. The pair viscous terms it no longer
+// feels still act on its neighbours; their reaction, which the gap's fluid passes on, goes to the two walls in equal
+// shares, so that the momentum of fluid and walls together is kept.
+void Simulation::apply_gap_model() {
+  auto& p = p_;
+  const double eta = s_.fluid.viscosity, dt = dt_;
+  const std::size_t nwall = s_.walls.size();
+  std::vector<double>& totals = gap_wall_sums_;
+  std::fill(totals.begin(), totals.end(), 0.0);
+#pragma omp parallel num_threads(threads_)
+  {
+    std::array<double, kMaxWalls * 4> local{};
+    for (const GapRecord& r : gap_records_[static_cast<std::size_t>(omp_get_thread_num())]) {
+      const long i = r.particle;
+      const Vec3 v(p.vtx[i], p.vty[i], p.vtz[i]);
+      const Vec3 removed = r.drag.tangential(Vec3(pair_viscous_x_[i], pair_viscous_y_[i], pair_viscous_z_[i]));
+      const Vec3 a = gap_acceleration(r.drag, Vec3(p.ax[i], p.ay[i], p.az[i]) - removed, v, dt);
+      p.ax[i] = a.x();
+      p.ay[i] = a.y();
+      p.az[i] = a.z();
+      const double rho = p.rhot[i];
+      const GapTractions tr = gap_tractions(r.contact, r.drag, v, mass_ / rho, rho, eta);
+      const Vec3 passed_on = 0.5 * mass_ * removed;
+      const std::pair<std::size_t, Vec3> on[2] = {{r.wall1, tr.on_wall1 + passed_on}, {r.wall2, tr.on_wall2 + passed_on}};
+      const Vec3 arm[2] = {r.arm1, r.arm2};
+      for (int k = 0; k < 2; ++k) {
+        const auto& [w, f] = on[k];
+        double* const acc = local.data() + 4 * w;
+        acc[0] += f.x();
+        acc[1] += f.y();
+        acc[2] += f.z();
+        acc[3] += arm[k].cross(f).dot(s_.walls[w]->axis_direction());
+      }
+    }
+#pragma omp critical
+    for (std::size_t e = 0; e < 4 * nwall; ++e) totals[e] += local[e];
+  }
+  for (std::size_t w = 0; w < nwall; ++w) {
+    const double* const t = totals.data() + 4 * w;
+    wall_force_[w] += Vec3(t[0], t[1], t[2]);
+    wall_torque_[w] += t[3];
+    wall_torque_parts_[w].viscous += t[3];
+  }
+}
+
+long Simulation::gap_particles() const {
+  long n = 0;
+  for (const auto& r : gap_records_) n += static_cast<long>(r.size());
+  return n;
 }
 
 }  // namespace tsesim::sph

@@ -1,5 +1,6 @@
 #pragma once
 // What a simulation is made of: the fluid, the numerics and the stability limits. All SI.
+#include "sph/solver/gap_model.hpp"
 #include "sph/solver/kernel.hpp"
 
 namespace tsesim::sph {
@@ -46,6 +47,7 @@ struct Numerics {
   // difference form of the pressure gradient, sum_j (p_j - p_i)/(rho_i rho_j) grad W_ij, which never draws particles
   // into clumps, instead of the sum form. It lets a run go without the background pressure that otherwise does this.
   bool tensile_instability_control = false;
+  GapModel gap;  // gap_model.hpp; off by default
 };
 
 struct GuardLimits {

@@ -43,6 +43,17 @@ Setup&& validated(Setup&& s) {
   if (s.numerics.dt_factor > 1.0)
     throw InputError(fmt::format("time step factor: expected at most 1 (Eqs. 3.23-3.25 are limits), got {}",
                                  s.numerics.dt_factor));
+  const GapModel& gap = s.numerics.gap;
+  if (gap.enabled) {
+    if (s.walls.size() < 2)
+      throw InputError(fmt::format("gap model: needs a scene with two walls or more (a gap lies between two), this one "
+                                   "has {}", s.walls.size()));
+    const double widest = 4.0 * s.numerics.h_over_dx;  // two walls a particle's kernel support can both reach
+    if (!(gap.threshold_over_dx > 0.0 && gap.threshold_over_dx <= widest))
+      throw InputError(fmt::format("gap model threshold / dx: expected a number above 0 and at most 4 h/dx = {:g} (the "
+                                   "widest gap a particle's kernel support sees whole), got {}",
+                                   widest, gap.threshold_over_dx));
+  }
   if (s.walls.size() > kMaxWalls)
     throw InputError(fmt::format("walls: expected at most {}, got {}", kMaxWalls, s.walls.size()));
   if (s.particles.size() == 0) throw InputError("the fluid domain holds no particles");
@@ -92,7 +103,16 @@ Simulation::Simulation(Setup setup)
   if (s_.numerics.shifting_speed > 0.0)
     for (auto* a : {&shift_x_, &shift_y_, &shift_z_}) a->assign(n, 0.0);
   if (list_.radius() > list_.support()) wall_clearance_.assign(n * s_.walls.size(), 0.0);
-  pair_sums_.assign(static_cast<std::size_t>(threads_) * n * (shift_x_.empty() ? kPairSums : kPairSumsShifted), 0.0);
+  gap_enabled_ = s_.numerics.gap.enabled;
+  if (gap_enabled_) {
+    // Its records live with the rank that evaluated the particle, while every rank applies every particle's rates.
+    if (ranks_.ranks() > 1)
+      throw InputError(fmt::format("gap model: runs on one MPI rank (threads), this run has {} ranks", ranks_.ranks()));
+    gap_records_.assign(static_cast<std::size_t>(threads_), {});
+    gap_wall_sums_.assign(4 * s_.walls.size(), 0.0);
+    for (auto* a : {&pair_viscous_x_, &pair_viscous_y_, &pair_viscous_z_}) a->assign(n, 0.0);
+  }
+  pair_sums_.assign(static_cast<std::size_t>(threads_) * n * pair_sum_width(!shift_x_.empty(), gap_enabled_), 0.0);
   start_from_state();
 }
 

@@ -104,6 +104,8 @@ class Simulation {
   long neighbour_list_builds() const { return list_.rebuilds(); }
   // Wall queries (one particle, one wall) since construction; without a skin one per particle, wall and step.
   double wall_queries() const { return wall_queries_; }
+  // Particles the gap model took at the last rate evaluation (0 with the model off).
+  long gap_particles() const;
 
   // A warm start (DESIGN.md §7 idea 5): the particles and time of `source`, a simulation of the same scene and
   // numerics, under this one's body force, from which the next steps go on as from a start; the step count and work
@@ -120,10 +122,12 @@ class Simulation {
   // A start from the particles' state: the predicted values of the first step equal it, the lists and rates are
   // built from it.
   void start_from_state();
-  template <class K, bool Diffuse, bool Shift>
+  template <class K, bool Diffuse, bool Shift, bool Gap>
   void evaluate_rates_with();
-  template <bool Shift>
+  template <bool Shift, bool Gap>
   void add_up_pair_sums();
+  // The gap model's accelerations and wall tractions for the particles the last evaluation found in a gap.
+  void apply_gap_model();
   void check_stability();
   void hold_volume();
   std::array<double, 12> fingerprint() const;
@@ -147,7 +151,9 @@ class Simulation {
   std::vector<double> wall_scratch_;   // per-thread wall sums
   // Per-thread sums of each particle's terms, interleaved (drho, a, and with shifting the shift sum, padded to one
   // cache line) so that the write to the pair's second particle touches one line; zero between evaluations.
-  static constexpr std::size_t kPairSums = 4, kPairSumsShifted = 8;
+  // With the gap model each also keeps its pair viscous terms apart (three more, padded).
+  static constexpr std::size_t pair_sum_width(bool shift, bool gap) { return shift ? (gap ? 12 : 8) : (gap ? 8 : 4); }
+  static constexpr std::size_t viscous_slot(bool shift) { return shift ? 7 : 4; }
   std::vector<double> pair_sums_;
   std::vector<double> pr_, inv_rho_;  // p/rho^2 and 1/rho of the current evaluation
   // How far beyond the kernel's reach each particle was from each wall [m] at the first evaluation after the list was
@@ -157,6 +163,10 @@ class Simulation {
   double clearance_time_ = 0.0, wall_queries_ = 0.0;
   bool clearances_valid_ = false;
   std::vector<double> shift_x_, shift_y_, shift_z_;  // the next step's particle shifts [m]; empty when off
+  bool gap_enabled_ = false;
+  std::vector<std::vector<GapRecord>> gap_records_;  // per thread, of the last evaluation
+  std::vector<double> pair_viscous_x_, pair_viscous_y_, pair_viscous_z_;  // [m/s2]; empty with the gap model off
+  std::vector<double> gap_wall_sums_;  // per wall: the gap tractions' force and torque
 };
 
 }  // namespace tsesim::sph
