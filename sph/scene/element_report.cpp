@@ -105,6 +105,8 @@ nlohmann::json element_run_summary(const std::string& element, const ElementScen
   summary["element"] = element;
   summary["fz_m_s2"] = o.fz;
   summary["particles"] = sim.particles().size();
+  // How many the gap model took at the last step: none means the clearances held no particle to give its flow.
+  if (o.gap.enabled) summary["gap_particles"] = sim.gap_particles();
   summary["steps"] = r.steps;
   summary["revolutions"] = r.revolutions;
   summary["wall_time_s"] = r.wall_seconds;

@@ -1,0 +1,156 @@
+#include "calib/spacing_convergence.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "common/errors.hpp"
+#include "common/plot.hpp"
+
+namespace tsesim::calib {
+
+namespace {
+
+constexpr const char* kCoefficients[] = {"A1", "A2", "B1", "B2", "A0", "B0"};
+
+const nlohmann::json& element_of(const nlohmann::json& lib, const std::string& element, const std::string& file) {
+  for (const auto& e : lib.at("elements"))
+    if (e.value("name", "") == element) return e;
+  throw InputError(fmt::format("{}: no element {} in this library", file, element));
+}
+
+double spacing_mm(const nlohmann::json& e, const std::string& file) {
+  const auto* dx = e.contains("provenance") ? &e["provenance"] : nullptr;
+  if (!dx || !dx->contains("dx_mm") || !(*dx)["dx_mm"].is_number())
+    throw InputError(fmt::format("{}: element {} has no /provenance/dx_mm (a library written by tsesim calibrate has it)",
+                                 file, e.value("name", "")));
+  return (*dx)["dx_mm"].get<double>();
+}
+
+// The coefficients the element's characteristic carries, each with its standard error.
+std::map<std::string, SpacingValue> coefficients_of(const nlohmann::json& e, double dx, const std::string& file) {
+  std::map<std::string, SpacingValue> out;
+  const auto& ch = e.at("characteristic");
+  for (const char* name : kCoefficients) {
+    const std::string err = std::string(name) + "_stderr";
+    if (!ch.contains(name) || !ch[name].is_number()) continue;
+    if (!ch.contains(err) || !ch[err].is_number() || !(ch[err].get<double>() > 0.0))
+      throw InputError(fmt::format("{}: element {}: {} has no positive {}", file, e.value("name", ""), name, err));
+    out[name] = {dx, ch[name].get<double>(), ch[err].get<double>()};
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<CoefficientConvergence> spacing_convergence(const std::string& element,
+                                                        const std::vector<SpacingSeries>& series,
+                                                        double assumed_order) {
+  std::vector<CoefficientConvergence> out;
+  for (const auto& s : series) {
+    std::map<std::string, std::vector<SpacingValue>> by_name;
+    for (const auto& path : s.libraries) {
+      std::ifstream in(path);
+      if (!in) throw InputError(fmt::format("{}: cannot open", path.string()));
+      nlohmann::json lib;
+      try {
+        lib = nlohmann::json::parse(in);
+      } catch (const nlohmann::json::exception& ex) {
+        throw InputError(fmt::format("{}: not JSON ({})", path.string(), ex.what()));
+      }
+      const auto& e = element_of(lib, element, path.string());
+      for (const auto& [name, v] : coefficients_of(e, spacing_mm(e, path.string()), path.string()))
+        by_name[name].push_back(v);
+    }
+    for (const char* name : kCoefficients) {
+      if (!by_name.count(name)) continue;
+      CoefficientConvergence c{s.label, name, by_name[name], std::nullopt};
+      std::sort(c.values.begin(), c.values.end(), [](const auto& a, const auto& b) { return a.dx < b.dx; });
+      c.limit = extrapolate_to_zero_spacing(c.values, assumed_order);
+      out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+std::string convergence_table(const std::vector<CoefficientConvergence>& cs) {
+  std::string t = fmt::format("{:<12} {:<4} {:>9} {:>12} {:>10}   {:>12} {:>10} {:>14} {:>12}\n", "series", "coef",
+                              "dx [mm]", "value", "stderr", "dx->0", "stderr", "order", "error@finest");
+  for (const auto& c : cs) {
+    for (std::size_t k = 0; k < c.values.size(); ++k) {
+      const auto& v = c.values[k];
+      std::string tail;
+      if (k == 0 && c.limit) {
+        const auto& e = *c.limit;
+        const std::string order = e.order_observed ? fmt::format("{:.2f} [{:.2f},{:.2f}]", e.order, e.order_low,
+                                                                 e.order_high)
+                                                   : fmt::format("{:g} (assumed)", e.order);
+        tail = fmt::format("   {:>12.6g} {:>10.3g} {:>14} {:>11.1f}%", e.limit, e.limit_stderr, order,
+                           100.0 * e.finest_relative_error());
+      }
+      t += fmt::format("{:<12} {:<4} {:>9.4f} {:>12.6g} {:>10.3g}{}\n", k == 0 ? c.series : "", k == 0 ? c.coefficient : "",
+                       v.dx, v.value, v.stderr, tail);
+    }
+  }
+  return t;
+}
+
+nlohmann::json convergence_json(const std::vector<CoefficientConvergence>& cs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& c : cs) {
+    nlohmann::json j = {{"series", c.series}, {"coefficient", c.coefficient}, {"points", nlohmann::json::array()}};
+    for (const auto& v : c.values) j["points"].push_back({{"dx_mm", v.dx}, {"value", v.value}, {"stderr", v.stderr}});
+    if (c.limit) {
+      const auto& e = *c.limit;
+      j["extrapolated"] = {{"value", e.limit},         {"stderr", e.limit_stderr},
+                           {"order", e.order},         {"order_range", {e.order_low, e.order_high}},
+                           {"order_observed", e.order_observed},
+                           {"finest_dx_mm", e.finest_dx}, {"finest_relative_error", e.finest_relative_error()}};
+    }
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+void write_convergence_files(RunFolder& folder, const std::string& element, const std::vector<CoefficientConvergence>& cs) {
+  std::string csv = "series,coefficient,dx_mm,value,stderr\n";
+  std::string fits = "# series,coefficient,dx_mm,value: the fitted q0 + b dx^p, one block per series and coefficient\n";
+  std::vector<std::string> names;
+  for (const auto& c : cs) {
+    if (std::find(names.begin(), names.end(), c.coefficient) == names.end()) names.push_back(c.coefficient);
+    for (const auto& v : c.values) csv += fmt::format("{},{},{:.9g},{:.9g},{:.9g}\n", c.series, c.coefficient, v.dx, v.value, v.stderr);
+    if (!c.limit) continue;
+    const auto& e = *c.limit;
+    const double top = c.values.back().dx, finest = e.finest_dx;
+    const double b = (e.finest_value - e.limit) / std::pow(finest, e.order);
+    for (int i = 0; i <= 40; ++i) {
+      const double dx = top * i / 40.0;
+      fits += fmt::format("{},{},{:.9g},{:.9g}\n", c.series, c.coefficient, dx, e.limit + b * std::pow(dx, e.order));
+    }
+  }
+  folder.write_text("convergence.csv", csv);
+  folder.write_text("convergence_fits.csv", fits);
+  std::vector<std::string> labels;
+  for (const auto& c : cs)
+    if (std::find(labels.begin(), labels.end(), c.series) == labels.end()) labels.push_back(c.series);
+  std::string gp = "set datafile separator ','\nset key top left\nset grid\nset xlabel 'particle spacing dx [mm]'\n";
+  gp += fmt::format("set multiplot layout {},2 title '{}: coefficients against the particle spacing, fitted q0 + b dx^p'\n",
+                    (names.size() + 1) / 2, element);
+  for (const auto& name : names) {
+    gp += fmt::format("set title '{}'\nset xrange [0:*]\nplot ", name);
+    for (std::size_t s = 0; s < labels.size(); ++s) {
+      const std::string sel = fmt::format("(strcol(1) eq '{}' && strcol(2) eq '{}' ? $", labels[s], name);
+      gp += fmt::format("{}'convergence.csv' skip 1 using 3:{}4 : NaN):5 with yerrorbars lc {} pt 7 title '{}', "
+                        "'convergence_fits.csv' skip 1 using 3:{}4 : NaN) with lines lc {} notitle",
+                        s ? ", " : "", sel, s + 1, labels[s], sel, s + 1);
+    }
+    gp += "\n";
+  }
+  gp += "unset multiplot\n";
+  render_plot(folder, "convergence", gp, 1100, 400 * static_cast<int>((names.size() + 1) / 2));
+}
+
+}  // namespace tsesim::calib
