@@ -1,8 +1,10 @@
 #include "common/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -35,6 +37,27 @@ const char* type_name(const json& v) {
   }
 }
 
+// Levenshtein distance: the fewest insertions, deletions and substitutions that turn `a` into `b`.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// Close enough to be a misspelling: a third of the longer key may differ, and at least one character.
+bool similar(std::string_view a, std::string_view b) {
+  return edit_distance(a, b) <= std::max<std::size_t>(1, std::max(a.size(), b.size()) / 3);
+}
+
 std::string fmt_num(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   return fmt::format("{:g}", v);
@@ -58,9 +81,9 @@ bool Range::contains(double v) const {
 std::string Range::describe() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (!has_lo && !has_hi) return "a finite number";
-  if (has_lo && !has_hi) return fmt::format("a number {} {}", lo_open ? ">" : ">=", fmt_num(lo));
-  if (!has_lo) return fmt::format("a number {} {}", hi_open ? "<" : "<=", fmt_num(hi));
-  return fmt::format("a number in {}{}, {}{}", lo_open ? "(" : "[", fmt_num(lo), fmt_num(hi), hi_open ? ")" : "]");
+  if (has_lo && !has_hi) return fmt::format("a finite number {} {}", lo_open ? ">" : ">=", fmt_num(lo));
+  if (!has_lo) return fmt::format("a finite number {} {}", hi_open ? "<" : "<=", fmt_num(hi));
+  return fmt::format("a finite number in {}{}, {}{}", lo_open ? "(" : "[", fmt_num(lo), fmt_num(hi), hi_open ? ")" : "]");
 }
 
 Node::Node(std::shared_ptr<const json> root, std::string file)
@@ -68,7 +91,8 @@ Node::Node(std::shared_ptr<const json> root, std::string file)
       value_(root_.get()),
       file_(std::make_shared<const std::string>(std::move(file))),
       pointer_(""),
-      used_(std::make_shared<std::set<std::string>>()) {
+      used_(std::make_shared<std::set<std::string>>()),
+      asked_(std::make_shared<std::set<std::string>>()) {
   if (!value_->is_object()) fail_here(fmt::format("expected an object, found {}", type_name(*value_)));
 }
 
@@ -78,7 +102,8 @@ Node::Node(std::shared_ptr<const json> root, const json* value, std::shared_ptr<
       value_(value),
       file_(std::move(file)),
       pointer_(std::move(pointer)),
-      used_(std::make_shared<std::set<std::string>>()) {
+      used_(std::make_shared<std::set<std::string>>()),
+      asked_(std::make_shared<std::set<std::string>>()) {
   if (!value_->is_object()) fail_here(fmt::format("expected an object, found {}", type_name(*value_)));
 }
 
@@ -93,19 +118,47 @@ void Node::fail(std::string_view key, const std::string& problem) const {
 void Node::fail_here(const std::string& problem) const { throw ConfigError(*file_, pointer_, problem); }
 
 const json* Node::find(std::string_view key) const {
+  asked_->insert(std::string(key));
   auto it = value_->find(std::string(key));
   if (it == value_->end()) return nullptr;
   used_->insert(std::string(key));
   return &*it;
 }
 
-bool Node::has(std::string_view key) const { return value_->contains(std::string(key)); }
+bool Node::has(std::string_view key) const {
+  asked_->insert(std::string(key));
+  return value_->contains(std::string(key));
+}
+
+std::optional<std::string> Node::unread_key_like(std::string_view key) const {
+  for (auto it = value_->begin(); it != value_->end(); ++it)
+    if (!used_->count(it.key()) && similar(it.key(), key)) return it.key();
+  return std::nullopt;
+}
+
+std::optional<std::string> Node::absent_key_like(std::string_view key) const {
+  std::optional<std::string> best;
+  std::size_t best_distance = std::string::npos;
+  for (const auto& a : *asked_) {
+    if (value_->contains(a) || !similar(key, a)) continue;
+    const std::size_t d = edit_distance(key, a);
+    if (d < best_distance) best = a, best_distance = d;
+  }
+  return best;
+}
+
+void Node::missing(std::string_view key, const std::string& expected) const {
+  // A misspelling of the key is the likelier mistake than leaving it out; name the misspelt key, as done() would.
+  if (const auto typo = unread_key_like(key))
+    fail(*typo, fmt::format("unknown key; did you mean \"{}\" ({})?", key, expected));
+  fail(key, fmt::format("missing key; expected {}", expected));
+}
 
 void Node::allow(std::string_view key) const { used_->insert(std::string(key)); }
 
 const json& Node::require(std::string_view key, json::value_t type, const char* expected) const {
   const json* v = find(key);
-  if (!v) fail(key, fmt::format("missing key; expected {}", expected));
+  if (!v) missing(key, expected);
   const bool ok = type == json::value_t::number_float ? v->is_number() : v->type() == type;
   if (!ok) fail(key, fmt::format("expected {}, found {}", expected, type_name(*v)));
   return *v;
@@ -120,7 +173,7 @@ double Node::checked_number(std::string_view key, const json& v, Range r) const 
 
 double Node::number(std::string_view key, Range r) const {
   const json* v = find(key);
-  if (!v) fail(key, fmt::format("missing key; expected {}", r.describe()));
+  if (!v) missing(key, r.describe());
   return checked_number(key, *v, r);
 }
 
@@ -132,7 +185,7 @@ double Node::number_or(std::string_view key, double fallback, Range r) const {
 long Node::integer(std::string_view key, long lo, long hi) const {
   const std::string expected = fmt::format("an integer in [{}, {}]", lo, hi);
   const json* v = find(key);
-  if (!v) fail(key, "missing key; expected " + expected);
+  if (!v) missing(key, expected);
   if (!v->is_number_integer()) fail(key, fmt::format("expected {}, found {}", expected, type_name(*v)));
   const long x = v->get<long>();
   if (x < lo || x > hi) fail(key, fmt::format("expected {}, found {}", expected, x));
@@ -159,7 +212,7 @@ std::string Node::choice(std::string_view key, const std::vector<std::string>& a
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
   const json* v = find(key);
-  if (!v) fail(key, "missing key; expected one of " + list);
+  if (!v) missing(key, "one of " + list);
   if (!v->is_string()) fail(key, fmt::format("expected one of {}, found {}", list, type_name(*v)));
   const std::string s = v->get<std::string>();
   for (const auto& a : allowed)
@@ -206,16 +259,58 @@ std::vector<double> Node::numbers(std::string_view key, Range r, std::size_t min
 
 void Node::done() const {
   for (auto it = value_->begin(); it != value_->end(); ++it) {
-    if (!used_->count(it.key())) {
-      fail(it.key(), "unknown key (misspelt, or not valid here)");
-    }
+    if (used_->count(it.key())) continue;
+    if (const auto meant = absent_key_like(it.key()))
+      fail(it.key(), fmt::format("unknown key; did you mean \"{}\"?", *meant));
+    fail(it.key(), "unknown key (misspelt, or not valid here)");
   }
 }
 
+namespace {
+
+// Follows the parser through the document, so that an error inside a value (a number beyond the range of a double)
+// names that value's JSON pointer.
+class PointerTracker {
+ public:
+  bool operator()(int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start: levels_.push_back({false, "", 0}); break;
+      case json::parse_event_t::array_start: levels_.push_back({true, "", 0}); break;
+      case json::parse_event_t::key: levels_.back().key = parsed.get<std::string>(); break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        levels_.pop_back();
+        next_element();
+        break;
+      case json::parse_event_t::value: next_element(); break;
+    }
+    return true;
+  }
+  std::string pointer() const {
+    std::string out;
+    for (const auto& l : levels_) out += "/" + (l.array ? std::to_string(l.index) : escape_pointer_token(l.key));
+    return out;
+  }
+
+ private:
+  struct Level {
+    bool array;
+    std::string key;
+    std::size_t index;
+  };
+  void next_element() {
+    if (!levels_.empty() && levels_.back().array) ++levels_.back().index;
+  }
+  std::vector<Level> levels_;
+};
+
+}  // namespace
+
 Node parse(const std::string& text, const std::string& file) {
   json doc;
+  PointerTracker where;
   try {
-    doc = json::parse(text);
+    doc = json::parse(text, std::ref(where));
   } catch (const json::parse_error& e) {
     // nlohmann reports a byte offset; turn it into line and column for a person.
     std::size_t line = 1, col = 1;
@@ -223,6 +318,9 @@ Node parse(const std::string& text, const std::string& file) {
       if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
     }
     throw ConfigError(file, "", fmt::format("not valid JSON at line {}, column {}: {}", line, col, e.what()));
+  } catch (const json::out_of_range&) {
+    // The one out_of_range of parsing: a number too large for a double (1e400).
+    throw ConfigError(file, where.pointer(), "expected a finite number, found one beyond the range of a double");
   }
   return Node(std::make_shared<const json>(std::move(doc)), file);
 }

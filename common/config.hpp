@@ -93,12 +93,18 @@ class Node {
   const json& require(std::string_view key, json::value_t type, const char* expected) const;
   const json* find(std::string_view key) const;
   double checked_number(std::string_view key, const json& v, Range r) const;
+  // A required key is absent: names a present, unread key that looks like its misspelling, else the key.
+  [[noreturn]] void missing(std::string_view key, const std::string& expected) const;
+  std::optional<std::string> unread_key_like(std::string_view key) const;
+  // The nearest key that was asked for and is absent, for an unknown key's suggestion.
+  std::optional<std::string> absent_key_like(std::string_view key) const;
 
   std::shared_ptr<const json> root_;
   const json* value_;
   std::shared_ptr<const std::string> file_;
   std::string pointer_;
   std::shared_ptr<std::set<std::string>> used_;
+  std::shared_ptr<std::set<std::string>> asked_;  // every key an accessor or has() looked for, present or not
 };
 
 // Reads and parses a JSON file; a missing file or a syntax error is a ConfigError with line and column.

@@ -92,8 +92,8 @@ TEST(Config, MissingFileIsConfigError) {
 }
 
 TEST(Config, RangeDescriptions) {
-  EXPECT_EQ(Range::positive().describe(), "a number > 0");
-  EXPECT_EQ(Range::closed(0, 1).describe(), "a number in [0, 1]");
+  EXPECT_EQ(Range::positive().describe(), "a finite number > 0");
+  EXPECT_EQ(Range::closed(0, 1).describe(), "a finite number in [0, 1]");
   EXPECT_FALSE(Range::positive().contains(0.0));
   EXPECT_FALSE(Range::any().contains(std::numeric_limits<double>::quiet_NaN()));
 }
