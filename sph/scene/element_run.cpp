@@ -113,6 +113,12 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
   const RunClock clock = run_clock(g, o, c);
   const double window = clock.window, sample_dt = clock.sample;
   const double rev_time = 1.0 / o.speed_rps;
+  // A mixing run sets its tracers by twice tracer_start_revolutions at the latest, and then runs mixing_revolutions.
+  const double longest_rev =
+      std::max(c.max_revolutions, c.mixing ? 2.0 * c.tracer_start_revolutions + c.mixing_revolutions : 0.0);
+  sim.require_steps_within_limit(longest_rev * rev_time,
+                                 fmt::format("element {}: {:g} rev at {:g} 1/min", g.element().name, longest_rev,
+                                             o.speed_rps * 60.0));
   const auto min_time = [&](double relaxation_times) {
     return std::max(c.min_revolutions * rev_time, relaxation_times * clock.relaxation);
   };
@@ -226,6 +232,13 @@ ElementRunResult run_element(Simulation& sim, const ElementScene& scene, const g
       r.p_star_background.push_back(diag::power_star(
           screw_power(sim, [&](std::size_t k) { return sim.wall_torque_parts(k).background; }), scales));
       run.density_deviation.push_back(sim.max_density_deviation());
+      // The guard sees the particles every few steps; a sample from forces gone non-finite between its checks would
+      // carry NaN into the averages and the library.
+      if (!std::isfinite(r.v_star.back()) || !std::isfinite(r.p_star.back()))
+        throw UnstableRunError(fmt::format("element {}: V* = {}, P* = {} at t = {:.6g} s (step {}, dt = {:.4g} s): "
+                                           "the flow left its stable limits between two guard checks",
+                                           g.element().name, r.v_star.back(), r.p_star.back(), t, sim.steps(),
+                                           sim.dt()));
       if (spdlog::should_log(spdlog::level::debug)) {
         // Particles faster than twice the tip speed show the near-wall noise long before the density does.
         const double tip = std::numbers::pi * m.barrel_bore * o.speed_rps;

@@ -21,11 +21,12 @@ using geometry::Vec3;
 
 long layers_across(double g) { return std::max(1L, std::lround(g / kDx)); }
 
-// Long enough for the slowest resolved mode, exp(-pi^2 nu t/g^2), and for the sound to cross the periodic cell a few
-// times; the model's drag relaxes within a few steps.
-double run_length(const ValidationOptions& opt, double g) {
+// The viscous time of a run: long enough, times the run's viscous times, for the slowest resolved mode,
+// exp(-pi^2 nu t/g^2), and for the sound to cross the periodic cell a few times; the model's drag relaxes within a
+// few steps.
+double viscous_time(double g) {
   const double w = std::max(g, 4.0 * kDx);
-  return opt.viscous_times * w * w / kNu;
+  return w * w / kNu;
 }
 
 // A plane slot between y = 0 and y = g, periodic in x and z, the top wall sliding at `top_velocity`.
@@ -59,16 +60,15 @@ std::vector<ValidationResult> poiseuille(const ValidationOptions& opt, double g)
   Setup s = slot(opt, g, Vec3::Zero());
   s.body_force = {f, 0, 0};
   Simulation sim(std::move(s));
-  const auto st = run_and_average(sim, run_length(opt, g), [](const Simulation& m) { return m.mean_velocity().x(); });
+  const auto st = run_and_average(sim, opt.viscous_times, viscous_time(g), [](const Simulation& m) { return m.mean_velocity().x(); });
   return {result(tag("gap_poiseuille_mean", g), "mean velocity u_x [m/s]", st.mean, kURef, st)};
 }
 
 std::vector<ValidationResult> couette(const ValidationOptions& opt, double g) {
   Setup s = slot(opt, g, Vec3(kURef, 0, 0));
   Simulation sim(std::move(s));
-  const double t = run_length(opt, g);
   double mean = 0.0;
-  const auto st = run_and_average(sim, t, [&mean](const Simulation& m) {
+  const auto st = run_and_average(sim, opt.viscous_times, viscous_time(g), [&mean](const Simulation& m) {
     mean = m.mean_velocity().x();
     return -m.wall_force(1).x() / slot_area();
   });
@@ -82,7 +82,7 @@ std::vector<ValidationResult> combined(const ValidationOptions& opt, double g) {
   s.body_force = {f, 0, 0};
   Simulation sim(std::move(s));
   double mean = 0.0;
-  const auto st = run_and_average(sim, run_length(opt, g), [&mean](const Simulation& m) {
+  const auto st = run_and_average(sim, opt.viscous_times, viscous_time(g), [&mean](const Simulation& m) {
     mean = m.mean_velocity().x();
     return m.wall_force(1).x() / slot_area();
   });
@@ -104,7 +104,7 @@ std::vector<ValidationResult> taylor_couette(const ValidationOptions& opt, doubl
   s.particles = fill_rings(R1, R2, 0.0, L, kDx);
   s.particle_mass = kRho * kPi * (R2 * R2 - R1 * R1) * L / static_cast<double>(s.particles.size());
   Simulation sim(std::move(s));
-  const auto st = run_and_average(sim, run_length(opt, g), [L](const Simulation& m) { return -m.wall_torque(0) / L; });
+  const auto st = run_and_average(sim, opt.viscous_times, viscous_time(g), [L](const Simulation& m) { return -m.wall_torque(0) / L; });
   const double exact = 4.0 * kPi * kEta * omega * R1 * R1 * R2 * R2 / (R2 * R2 - R1 * R1);
   return {result(tag("gap_taylor_couette_torque", g), "torque per length on the inner cylinder [N m/m]", st.mean, exact,
                  st)};

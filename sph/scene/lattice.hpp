@@ -12,6 +12,11 @@ namespace tsesim::sph {
 
 using FluidPredicate = std::function<bool(const Eigen::Vector3d&)>;
 
+// The most lattice points a box may hold. An element at the finest spacing in use (0.15 mm) holds some 2e6; far
+// more would exhaust the memory (each particle keeps a few dozen numbers, and pair sums per thread) before the first
+// step, so such a box is refused before it is filled.
+inline constexpr double kMaxLatticePoints = 1e8;
+
 // Lattice points lo + (i + 1/2) dx. A periodic axis must hold a whole number of spacings (else the lattice
 // would not match itself across the seam): InputError otherwise.
 Particles fill_lattice(const Box& box, double dx, const FluidPredicate& in_fluid);

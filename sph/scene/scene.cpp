@@ -34,18 +34,29 @@ Vec3 direction(const Node& n, std::string_view key) {
   return d.normalized();
 }
 
-geometry::WallPtr load_wall(const Node& w) {
+// A wall faster than the guard's Mach limit drives the flow past it at once: such a scene is refused as read,
+// naming the key, rather than run into a stop (or, within one guard interval, into NaN).
+void require_wall_speed(const Node& w, std::string_view key, double speed, double max_speed) {
+  if (speed > max_speed)
+    w.fail(key, fmt::format("expected a wall speed of at most max_mach x sound speed = {:.4g} m/s (weak "
+                            "compressibility), found {:.4g} m/s",
+                            max_speed, speed));
+}
+
+geometry::WallPtr load_wall(const Node& w, double max_speed) {
   const std::string type = w.choice("type", {"plane", "cylinder"});
   const std::string name = w.string("name");
   geometry::WallPtr wall;
   if (type == "plane") {
-    wall = std::make_shared<geometry::PlaneWall>(name, vec3(w, "point_mm", kMm), direction(w, "normal"),
-                                                 vec3_or(w, "velocity_m_s", 1.0));
+    const Vec3 velocity = vec3_or(w, "velocity_m_s", 1.0);
+    require_wall_speed(w, "velocity_m_s", velocity.norm(), max_speed);
+    wall = std::make_shared<geometry::PlaneWall>(name, vec3(w, "point_mm", kMm), direction(w, "normal"), velocity);
   } else {
     const double omega = w.number_or("speed_rpm", 0.0) * 2.0 * kPi / 60.0;
+    const double radius = w.number("radius_mm", Range::positive()) * kMm;
+    require_wall_speed(w, "speed_rpm", std::abs(omega) * radius, max_speed);
     wall = std::make_shared<geometry::CylinderWall>(name, vec3(w, "axis_point_mm", kMm), direction(w, "axis_direction"),
-                                                    w.number("radius_mm", Range::positive()) * kMm,
-                                                    w.choice("fluid", {"outside", "inside"}) == "outside", omega);
+                                                    radius, w.choice("fluid", {"outside", "inside"}) == "outside", omega);
   }
   w.done();
   return wall;
@@ -57,6 +68,7 @@ Scene load_scene(const std::filesystem::path& path) {
   const Node root = config::load(path);
   root.allow("note");
   Scene sc;
+  sc.file = path.string();
   Setup& s = sc.setup;
 
   const Node fl = root.object("fluid");
@@ -102,7 +114,7 @@ Scene load_scene(const std::filesystem::path& path) {
   }
   bx.done();
 
-  for (const auto& w : root.objects("walls")) s.walls.push_back(load_wall(w));
+  for (const auto& w : root.objects("walls")) s.walls.push_back(load_wall(w, s.guard.max_mach * s.fluid.sound_speed));
   s.body_force = vec3_or(root, "body_force_m_s2", 1.0);
 
   double min_distance = 0.0;
@@ -127,7 +139,11 @@ Scene load_scene(const std::filesystem::path& path) {
   out.done();
   root.done();
 
-  s.particles = fill_lattice(s.box, s.numerics.dx, fluid_side_of(s.walls, min_distance));
+  try {
+    s.particles = fill_lattice(s.box, s.numerics.dx, fluid_side_of(s.walls, min_distance));
+  } catch (const InputError& e) {
+    root.fail_here(e.what());  // the lattice's limits concern the box and dx together: the file names both
+  }
   if (s.particles.size() == 0) root.fail("box", "expected a fluid domain that holds particles; the lattice found none");
   if (tracer_axis >= 0) label_slabs(s.particles, s.box, tracer_axis, tracer_slabs);
 

@@ -21,6 +21,7 @@ struct Scene {
   double duration = 0.0;  // [s]
   SceneOutput output;
   nlohmann::json resolved;  // the inputs in SI, for run.json
+  std::string file;         // the scene file, for errors
 };
 
 // Throws config::ConfigError naming the file, the JSON pointer and what was expected.

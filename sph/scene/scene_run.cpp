@@ -45,11 +45,33 @@ std::string read_text(const std::filesystem::path& p) {
   return ss.str();
 }
 
+// The guard looks at the particles every few steps; the outputs (the wall forces among them) are checked as they are
+// written, so that no series or summary holds NaN or Inf.
+void require_finite_outputs(const Simulation& sim) {
+  std::string bad;
+  if (!sim.mean_velocity().allFinite()) bad = "the mean velocity";
+  else if (!std::isfinite(sim.max_density_deviation())) bad = "the density deviation";
+  else if (!std::isfinite(sim.kinetic_energy())) bad = "the kinetic energy";
+  for (std::size_t w = 0; bad.empty() && w < sim.setup().walls.size(); ++w)
+    if (!sim.wall_force(w).allFinite() || !std::isfinite(sim.wall_torque(w)))
+      bad = "the force on wall " + sim.setup().walls[w]->name();
+  if (!bad.empty())
+    throw UnstableRunError(fmt::format("{} is not finite (NaN/Inf) at t = {:.6g} s (step {}, dt = {:.4g} s); the run "
+                                       "left its stable limits between two guard checks",
+                                       bad, sim.time(), sim.steps(), sim.dt()));
+}
+
 }  // namespace
+
+void require_feasible_run(const Scene& scene, const Simulation& sim) {
+  sim.require_steps_within_limit(scene.duration, scene.file + ": /duration_s");
+}
 
 RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder* folder, const std::filesystem::path& dir,
                      const RunControl& control) {
-  const long total = static_cast<long>(std::ceil(scene.duration / sim.dt() - 1e-9));
+  require_feasible_run(scene, sim);
+  // At least one step: a duration shorter than dt still runs, so that a completed run has moved.
+  const long total = std::max(1L, static_cast<long>(std::ceil(scene.duration / sim.dt() - 1e-9)));
   const long k_out = every(scene.output.interval, sim.dt());
   const long k_vtk = every(scene.output.vtk_interval, sim.dt());
   const long k_ck = scene.output.checkpoint_interval > 0 ? every(scene.output.checkpoint_interval, sim.dt()) : 0;
@@ -60,6 +82,7 @@ RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder* folder, con
     series = read_text(dir / kTimeSeriesFile);
     spdlog::info("resumed at t = {:.6g} s (step {} of {})", sim.time(), sim.steps(), total);
   } else {
+    require_finite_outputs(sim);
     series = header(scene.setup) + row(sim);
   }
   const double pairs0 = sim.pair_interactions();
@@ -95,6 +118,7 @@ RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder* folder, con
     sim.step();
     const long s = sim.steps();
     if (s % k_out == 0 || s == total) {
+      require_finite_outputs(sim);
       series += row(sim);
       if (sim.time() <= tail_from) tail.clear();
       tail.push_back(sim.mean_velocity());

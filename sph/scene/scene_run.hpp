@@ -16,6 +16,10 @@ struct RunControl {
   bool resume = false;                      // continue from the folder's checkpoint.bin
 };
 
+// Throws InputError when the scene's duration takes more than kMaxRunSteps steps of sim's dt; run_scene checks it
+// first, and a caller checks it before it makes the run folder.
+void require_feasible_run(const Scene& scene, const Simulation& sim);
+
 struct RunOutcome {
   bool completed = false;  // false: stopped early, checkpoint written
   nlohmann::json results;

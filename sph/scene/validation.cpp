@@ -69,7 +69,7 @@ std::vector<ValidationResult> poiseuille(const ValidationOptions& opt) {
   Setup s = channel(opt, W, geometry::Vec3::Zero());
   s.body_force = {f, 0, 0};
   Simulation sim(std::move(s));
-  const auto st = run_and_average(sim, opt.viscous_times * W * W / kNu,
+  const auto st = run_and_average(sim, opt.viscous_times, W * W / kNu,
                                   [](const Simulation& m) { return m.mean_velocity().x(); });
   const auto exact = [&](double y) { return f * y * (W - y) / (2.0 * kNu); };
   return {result("poiseuille_mean", "mean velocity u_x [m/s]", st.mean, f * W * W / (12.0 * kNu), st),
@@ -82,7 +82,7 @@ std::vector<ValidationResult> couette(const ValidationOptions& opt) {
   const double area = s.box.length().x() * s.box.length().z();
   Simulation sim(std::move(s));
   // The moving wall is dragged back by the fluid: shear stress eta U / W.
-  const auto st = run_and_average(sim, opt.viscous_times * W * W / kNu,
+  const auto st = run_and_average(sim, opt.viscous_times, W * W / kNu,
                                   [area](const Simulation& m) { return -m.wall_force(1).x() / area; });
   const auto exact = [&](double y) { return U * y / W; };
   return {result("couette_shear", "shear stress on the moving wall [Pa]", st.mean, kEta * U / W, st),
@@ -124,7 +124,7 @@ std::vector<ValidationResult> taylor_couette(const ValidationOptions& opt) {
   Setup s = annulus_setup(opt, R1, R2, omega);
   const double L = s.box.length().z();
   Simulation sim(std::move(s));
-  const auto st = run_and_average(sim, opt.viscous_times * gap * gap / kNu,
+  const auto st = run_and_average(sim, opt.viscous_times, gap * gap / kNu,
                                   [L](const Simulation& m) { return -m.wall_torque(0) / L; });
   const double d2 = R2 * R2 - R1 * R1;
   const double exact = 4.0 * kPi * kEta * omega * R1 * R1 * R2 * R2 / d2;
@@ -145,7 +145,7 @@ std::vector<ValidationResult> annulus(const ValidationOptions& opt) {
   s.body_force = {0, 0, f};
   Simulation sim(std::move(s));
   const double area = kPi * (R2 * R2 - R1 * R1);
-  const auto st = run_and_average(sim, opt.viscous_times * gap * gap / kNu,
+  const auto st = run_and_average(sim, opt.viscous_times, gap * gap / kNu,
                                   [area](const Simulation& m) { return m.mean_velocity().z() * area; });
   const double d2 = R2 * R2 - R1 * R1;
   const double exact = kPi * f / (8.0 * kNu) * (R2 * R2 * R2 * R2 - R1 * R1 * R1 * R1 - d2 * d2 / std::log(R2 / R1));

@@ -37,6 +37,11 @@ struct ValidationOptions {
   GapModel gap;
 };
 
+// The largest start-up transient, relative to the steady flow, left at the start of the averaging window of a run
+// that counts as settled: 0.38 viscous times or more. Shorter runs report their error against an exact steady
+// solution that the flow has not reached (164 % at 0.05 viscous times), so they are marked "not settled".
+inline constexpr double kSettledResidual = 0.05;
+
 struct ValidationResult {
   std::string name;
   double measured = 0.0, exact = 0.0, rel_error = 0.0;
@@ -45,6 +50,9 @@ struct ValidationResult {
   bool passed() const { return tolerance <= 0.0 || rel_error <= tolerance; }
   long particles = 0, steps = 0;
   double seconds = 0.0, particle_steps_per_s = 0.0, pairs_per_s = 0.0;
+  // The slowest start-up mode's amplitude at the start of the averaging window, relative to the steady flow.
+  double startup_residual = 0.0;
+  bool settled = true;  // startup_residual <= kSettledResidual
 };
 
 // Case names accepted by run_validation: poiseuille, couette, taylor_couette, annulus, the gap cases of

@@ -23,8 +23,11 @@ Setup base_setup(const ValidationOptions& opt) {
   return s;
 }
 
-RunStats run_and_average(Simulation& sim, double t_end, const std::function<double(const Simulation&)>& sample) {
+RunStats run_and_average(Simulation& sim, double viscous_times, double viscous_time_s,
+                         const std::function<double(const Simulation&)>& sample) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double t_end = viscous_times * viscous_time_s;
+  sim.require_steps_within_limit(t_end, "--viscous-times");
   const long steps = static_cast<long>(std::ceil(t_end / sim.dt()));
   const long average_from = steps - steps / 5;
   double sum = 0.0;
@@ -39,6 +42,8 @@ RunStats run_and_average(Simulation& sim, double t_end, const std::function<doub
   RunStats r;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.mean = sum / static_cast<double>(count);
+  // The slowest start-up mode across a gap W decays as exp(-pi^2 nu t / W^2); the average starts at 4/5 of the run.
+  r.startup_residual = std::exp(-kPi * kPi * 0.8 * viscous_times);
   r.particles = static_cast<long>(sim.particles().size());
   r.steps = steps;
   r.particle_steps_per_s = sim.particle_steps() / r.seconds;
@@ -59,6 +64,8 @@ ValidationResult result(std::string name, std::string quantity, double measured,
   r.seconds = st.seconds;
   r.particle_steps_per_s = st.particle_steps_per_s;
   r.pairs_per_s = st.pairs_per_s;
+  r.startup_residual = st.startup_residual;
+  r.settled = st.startup_residual <= kSettledResidual;
   return r;
 }
 

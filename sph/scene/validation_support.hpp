@@ -19,13 +19,16 @@ inline constexpr int kThinLayers = 8;  // z extent in dx: the smallest periodic 
 
 Setup base_setup(const ValidationOptions& opt);
 
-// Runs to `t_end` and averages `sample` over the last fifth of the run, when the flow is steady.
+// Runs `viscous_times` viscous times (each `viscous_time_s`, W^2/nu of the gap W) and averages `sample` over the
+// last fifth of the run, when the flow is steady.
 struct RunStats {
   double mean = 0.0;
+  double startup_residual = 0.0;  // ValidationResult::startup_residual
   long particles = 0, steps = 0;
   double seconds = 0.0, particle_steps_per_s = 0.0, pairs_per_s = 0.0;
 };
-RunStats run_and_average(Simulation& sim, double t_end, const std::function<double(const Simulation&)>& sample);
+RunStats run_and_average(Simulation& sim, double viscous_times, double viscous_time_s,
+                         const std::function<double(const Simulation&)>& sample);
 
 ValidationResult result(std::string name, std::string quantity, double measured, double exact, const RunStats& st);
 

@@ -116,6 +116,16 @@ Simulation::Simulation(Setup setup)
   start_from_state();
 }
 
+void Simulation::require_steps_within_limit(double duration, const std::string& what) const {
+  const double steps = duration / dt_;
+  if (steps <= kMaxRunSteps) return;
+  const auto limits = time_step_limits(s_.fluid, s_.numerics, s_.body_force);
+  throw InputError(fmt::format("{}: {:.4g} s of simulated time at dt = {:.4g} s would take {:.3g} steps, more than the "
+                               "limit of {:.0e} (dt limits: CFL {:.4g} s, viscous {:.4g} s, body force {:.4g} s)",
+                               what, duration, dt_, steps, kMaxRunSteps, limits.cfl, limits.viscous,
+                               limits.body_force));
+}
+
 void Simulation::continue_flow_of(const Simulation& source) {
   const auto& q = source.p_;
   if (q.size() != p_.size() || source.s_.numerics.dx != s_.numerics.dx || source.mass_ != mass_ ||

@@ -59,6 +59,10 @@ struct TimeStepLimits {
 };
 TimeStepLimits time_step_limits(const Fluid& f, const Numerics& n, const Vec3& body_force);
 
+// The most time steps one run may take. The longest calibration runs take some 1e6; an input that makes the time
+// step absurdly small (a body force of 1e300 m/s^2) would need far more, and is refused before the run starts.
+inline constexpr double kMaxRunSteps = 1e9;
+
 class Simulation {
  public:
   explicit Simulation(Setup setup);
@@ -66,6 +70,9 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   void step();
+  // Throws InputError when `duration` seconds of simulated time (what `what` asks for) take more than kMaxRunSteps
+  // steps; the message gives the estimate and the time-step limits that set dt.
+  void require_steps_within_limit(double duration, const std::string& what) const;
   double time() const { return t_; }
   long steps() const { return step_; }
   double dt() const { return dt_; }
