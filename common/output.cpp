@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -49,8 +50,18 @@ void write_file_atomic(const fs::path& path, const std::string& content) {
   }
 }
 
+std::string safe_file_name(std::string_view name) {
+  std::string out(name);
+  for (char& ch : out) {
+    const bool plain = std::isalnum(static_cast<unsigned char>(ch)) || std::string_view("-_.+=").find(ch) != std::string_view::npos;
+    if (!plain) ch = '_';
+  }
+  if (!out.empty() && out.front() == '.') out.front() = '_';
+  return out;
+}
+
 fs::path default_output_dir(const std::string& command, const std::string& stem) {
-  return fs::path("out") / (stem.empty() ? command : command + "-" + stem);
+  return fs::path("out") / (stem.empty() ? command : command + "-" + safe_file_name(stem));
 }
 
 RunFolder::RunFolder(fs::path dir, std::string command, std::vector<std::string> command_line)

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -14,7 +15,11 @@ namespace tsesim {
 // the old file or the whole new one, never a part.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
-// Where a run writes when no -o is given: out/<command>-<stem>.
+// `name` as one file name that stays in its folder: every character but letters, digits and "-_.+=" becomes "_",
+// and so does a leading ".", so that a name from a config ("x/../../escaped") never reaches another folder.
+std::string safe_file_name(std::string_view name);
+
+// Where a run writes when no -o is given: out/<command>-<stem>, the stem made a safe file name.
 std::filesystem::path default_output_dir(const std::string& command, const std::string& stem);
 
 class RunFolder {
