@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
+#include "app/option_checks.hpp"
 #include "app/element_numerics_options.hpp"
 #include "app/gap_model_options.hpp"
 #include "app/numerics_preset.hpp"
@@ -52,54 +53,56 @@ class CalibrateCommand : public Command {
     sub.add_option("--checkpoint-min", checkpoint_min_,
                    "A run writes a checkpoint every this many minutes of wall time into <cache>/partial/, and a "
                    "later campaign with the same request resumes it; 0: none")
-        ->check(CLI::NonNegativeNumber)
+        ->check(check::NonNegative)
         ->capture_default_str();
     sub.add_option("--output", output_, "Library file (default configs/library/<machine>.json)");
-    sub.add_option("-o,--plots-dir", plots_, "Folder for plots and run.json (default out/calibrate-<machine>)");
-    sub.add_option("--dx-mm", dx_mm_, "Particle spacing [mm]")->check(CLI::PositiveNumber);
+    sub.add_option("-o,--plots-dir", plots_, "Folder for plots and run.json (default out/calibrate-<machine>)")
+        ->check(check::OutputFolder);
+    sub.add_option("--dx-mm", dx_mm_, "Particle spacing [mm]")->check(check::Positive);
     sub.add_option("--element-dx-mm", element_dx_, "Spacing of one element, ID=MM (repeatable), e.g. C15-SG=0.10");
-    sub.add_option("--sound-speed-m-s", sound_speed_, "Artificial speed of sound c [m/s]")->check(CLI::PositiveNumber);
+    sub.add_option("--sound-speed-m-s", sound_speed_, "Artificial speed of sound c [m/s]")->check(check::Positive);
     sub.add_option("--viscosity-Pa-s", viscosity_,
                    "Dynamic viscosity eta [Pa s] of the runs (the thesis' 0.1 gives Re_E = n D^2 rho/eta = 6.65 on "
                    "NANO16; keep Re_E <= 10, creeping flow, on a larger bore)")
-        ->check(CLI::PositiveNumber);
+        ->check(check::Positive);
     add_numerics_option(sub, numerics_);
-    sub.add_option("--pbg-Pa", pbg_, "Background pressure p_bg [Pa] (<0: thesis Table 3.2 value)");
+    sub.add_option("--pbg-Pa", pbg_, "Background pressure p_bg [Pa] (<0: thesis Table 3.2 value)")
+        ->check(check::Finite);
     sub.add_option("--element-pbg-Pa", element_pbg_,
                    "Background pressure of one element, ID=PA (repeatable), e.g. K60=5000");
     sub.add_flag("--hold-free-volume,!--no-hold-free-volume", hold_free_volume_,
                  "Particle mass rho0 V_free / N and sum m/rho held at V_free, so that the mean density stays rho0 (a run input)");
     sub.add_option("--repulsion-r0-over-dx", repulsion_r0_, "Range of the wall repulsion / dx")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(check::InRange(0.0, 1.0));
     sub.add_option("--density-diffusion", diffusion_, "Density diffusion delta of delta-SPH (Molteni & Colagrossi 2009; 0: plain continuity, as the thesis)" " (a run input)")
-        ->check(CLI::Range(0.0, 1.0));
-    sub.add_option("--shifting", shifting_, std::string(kShiftingHelp) + " (a run input)")->check(CLI::Range(0.0, 10.0));
+        ->check(check::InRange(0.0, 1.0));
+    sub.add_option("--shifting", shifting_, std::string(kShiftingHelp) + " (a run input)")->check(check::InRange(0.0, 10.0));
     sub.add_flag("--tensile-control,!--no-tensile-control", tensile_control_, std::string(kTensileControlHelp) + " (a run input)");
     add_gap_model_options(sub, gap_);
     sub.add_option("--element-repulsion-r0-over-dx", element_r0_,
                    "Range of the wall repulsion / dx of one element, ID=R (repeatable), e.g. K60=0.125");
     sub.add_option("--max-density-deviation", max_density_deviation_,
                    "Stop a run when max |rho/rho0 - 1| over the particles exceeds this (a guard, not a run input)")
-        ->check(CLI::Range(0.01, 1.0));
+        ->check(check::InRange(0.01, 1.0));
     sub.add_option("--tol", tol_, "Stop a run when stderr/|mean| of V* and P* is below this")
-                   ->check(CLI::PositiveNumber);
+                   ->check(check::Positive);
     sub.add_option("--tol-abs-vstar", tol_abs_vstar_, "Or when stderr(V*) is below this (for V* near 0)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(check::NonNegative);
     sub.add_option("--max-rev", max_rev_, "Revolutions at most per characteristic run")
-                   ->check(CLI::PositiveNumber);
+                   ->check(check::Positive);
     sub.add_option("--points", points_, "Operating points per element (at least 3 for a conveying "
                                                       "element, 2 for a flow-neutral one)")
-                      ->check(CLI::Range(2, 20));
+                      ->check(check::InRange(2, 20));
     sub.add_option("--element-points", element_points_,
                    "Operating points of one element, ID=N (repeatable), e.g. K60=2");
     sub.add_option("--element-extra-points", element_extra_points_,
                    "Extra points of one element's plan, ID=N (repeatable), e.g. K30=0");
     sub.add_option("--extra-points", extra_points_, "Points a conveying element's plan may add where its line misses "
                                                     "its points by more than their errors")
-        ->check(CLI::Range(0, 10));
+        ->check(check::InRange(0, 10));
     sub.add_option("--overshoot", overshoot_, "Farthest operating point as a multiple of the back-flow dp* (a "
                                               "conveying element's plan aims beyond back-flow)")
-        ->check(CLI::Range(1.01, 4.0));
+        ->check(check::InRange(1.01, 4.0));
     add_element_numerics_options(sub, dt_factor_, cell_mm_, "a mixing run takes the full element", control_);
     sub.add_flag("--warm-start,!--no-warm-start", warm_.on,
                  "Start each characteristic run after an element's first from the final flow of its last run (not a "
@@ -107,11 +110,11 @@ class CalibrateCommand : public Command {
                  "library, so that an element spins up once)");
     sub.add_option("--warm-min-tau", warm_.min_relaxation_times,
                    "Start-up minimum of a warm-started run, in relaxation times tau (a cold start's is --min-tau)")
-        ->check(CLI::PositiveNumber);
+        ->check(check::Positive);
     sub.add_flag("--mixing", mixing_, "Run each element's mixing run (tracers) unless cached; without it the k values "
                                       "of cached mixing runs are kept");
     sub.add_option("--mixing-rev", mixing_rev_, "Revolutions of a mixing run after its tracers are set")
-                          ->check(CLI::PositiveNumber);
+                          ->check(check::Positive);
     sub.add_option("--element-spin-up-rev", element_spin_up_rev_,
                    "Spin-up of one element's characteristic runs, ID=REV (repeatable), e.g. K30=0");
     sub.add_option("--element-max-rev", element_max_rev_,
@@ -121,11 +124,11 @@ class CalibrateCommand : public Command {
                    "Revolutions of one element's mixing run, ID=R (repeatable), e.g. C15=5");
     sub.add_option("--box-mm", box_mm_, "Edge of a mixing run's cubic segregation sample boxes [mm] (about 3 dx or "
                                          "more, so that a box holds some 27 particles)")
-        ->check(CLI::PositiveNumber);
+        ->check(check::Positive);
     sub.add_option("--tracer-start-rev", tracer_start_rev_,
                    "Revolutions of a mixing run before its tracers are set (later, up to twice this, while the flow "
                    "has not converged)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(check::NonNegative);
     sub.add_flag("--quick", quick_, "Coarse and loose, for trying things: the library's numerics at dx 0.4 mm without "
                                     "the spin-up, tol 0.1, 0.5 rev, 3 points, 1 mixing rev; writes under out/, never "
                                     "the shipped library");
@@ -133,6 +136,9 @@ class CalibrateCommand : public Command {
                  "Fit and write from the run cache alone: an element whose plan needs a run that is not cached fails "
                  "(nothing is simulated)");
     sub.add_flag("--partial", partial_, "Write the library even when some elements failed, listing them");
+    sub.add_flag("--replace-library", replace_library_,
+                 "Replace the library file when it exists (the shipped one included), keeping the previous version "
+                 "beside it as <file>.bak; without it an existing library file is never written over");
     sub.add_flag("--check-mirror", check_mirror_, "Also simulate each requested -LH element that has a config and "
                                                   "compare it with its mirrored twin");
   }
@@ -156,6 +162,8 @@ class CalibrateCommand : public Command {
       throw InputError(fmt::format("--quick never writes the shipped library {}", default_library.string()));
     if (quick_ && fs::weakly_canonical(cache_dir) == fs::weakly_canonical(shipped_cache))
       throw InputError(fmt::format("--quick never writes into the shipped run cache {}", shipped_cache.string()));
+    // A quick run's own library lives in its plots folder and is replaced with them.
+    if (!(quick_ && output_.empty())) require_library_writable(output);
 
     // The simulated elements: geometry, config, run options, plan task.
     std::vector<calib::ElementRunSetup> setups;
@@ -313,6 +321,7 @@ class CalibrateCommand : public Command {
       if (quick_) prov["note"] = "QUICK calibration (coarse, loose): for trying things, not a calibrated library";
       lib = calib::library_json(setups.front().geometry.machine(), library, prov);
       if (is_output_rank()) {
+        if (replace_library_) back_up_library(output);
         calib::write_library(output, lib);
         std::fputs(calib::library_table(lib).c_str(), stdout);
         spdlog::info("wrote {}{}", output.string(),
@@ -379,23 +388,42 @@ class CalibrateCommand : public Command {
     if (unset("--mixing-rev")) mixing_rev_ = 1.0;
   }
 
-  // ID=VALUE pairs of a repeatable per-element option, VALUE positive (or zero, where `zero_allowed`).
+  // ID=VALUE pairs of a repeatable per-element option, VALUE finite and positive (or zero, where `zero_allowed`).
   static std::map<std::string, double> per_element(const std::vector<std::string>& pairs, const char* option,
                                                    const char* value, bool zero_allowed = false) {
+    const config::Range range = zero_allowed ? config::Range::non_negative() : config::Range::positive();
     std::map<std::string, double> m;
     for (const auto& s : pairs) {
       const auto eq = s.find('=');
       double v = 0.0;
-      try {
-        v = eq == std::string::npos ? 0.0 : std::stod(s.substr(eq + 1));
-      } catch (const std::exception&) {
-      }
-      if (eq == std::string::npos || eq == 0 || !(v > 0.0 || (zero_allowed && v == 0.0)))
-        throw InputError(fmt::format("{} \"{}\": expected ID={} with a {} {}", option, s, value,
-                                     zero_allowed ? "non-negative" : "positive", value));
+      if (eq == std::string::npos || eq == 0 || !CLI::detail::lexical_cast(s.substr(eq + 1), v) || !range.contains(v))
+        throw InputError(fmt::format("{} \"{}\": expected ID={} with {} {}", option, s, value, value, range.describe()));
       m[s.substr(0, eq)] = v;
     }
     return m;
+  }
+
+  // Refused before any run: a library file is the result of hours of simulation, and another machine's (or the
+  // shipped one) would otherwise be replaced without a word.
+  void require_library_writable(const fs::path& output) const {
+    if (fs::is_directory(output))
+      throw InputError(fmt::format("--output: {} is a folder; give the library file's path", output.string()));
+    if (fs::exists(output) && !replace_library_)
+      throw InputError(fmt::format("--output: the library {} exists; give --replace-library to replace it (the "
+                                   "previous version is kept as {}.bak)",
+                                   output.string(), output.string()));
+  }
+
+  static void back_up_library(const fs::path& output) {
+    if (!fs::exists(output)) return;
+    fs::path backup = output;
+    backup += ".bak";
+    std::error_code ec;
+    fs::copy_file(output, backup, fs::copy_options::overwrite_existing, ec);
+    if (ec)
+      throw std::runtime_error(fmt::format("cannot keep {} as {} before replacing it: {}", output.string(),
+                                           backup.string(), ec.message()));
+    spdlog::info("kept the previous library as {}", backup.string());
   }
 
   // The geometry of a left-handed twin: its own config when it has one, else the twin's with the hand turned.
@@ -437,7 +465,8 @@ class CalibrateCommand : public Command {
   int points_ = 4;
   double overshoot_ = calib::PlanRule{}.overshoot;
   int extra_points_ = calib::PlanRule{}.extra_points;
-  bool mixing_ = false, quick_ = false, partial_ = false, check_mirror_ = false, cached_only_ = false;
+  bool mixing_ = false, quick_ = false, partial_ = false, check_mirror_ = false, cached_only_ = false,
+       replace_library_ = false;
   std::string numerics_ = "library";
   bool spin_up_by_type_ = false, limit_follows_spin_up_ = false;  // set by apply_numerics
   CLI::App* sub_ = nullptr;  // to tell the options given from the defaults (--numerics, --quick)

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
+#include "app/option_checks.hpp"
 #include "common/output.hpp"
 #include "onedmodel/element_library.hpp"
 #include "onedmodel/equivalents.hpp"
@@ -19,7 +20,8 @@ class CompareCommand : public Command {
   void configure(CLI::App& sub) override {
     sub.add_option("--library-from", from_, "Element library of the first machine (default: configs/library/nano16.json)");
     sub.add_option("--library-to", to_, "Element library of the second machine (default: configs/library/micro27.json)");
-    sub.add_option("-o,--output", output_, "Run folder (default: out/compare-<library>-<library>, the file names)");
+    sub.add_option("-o,--output", output_, "Run folder (default: out/compare-<library>-<library>, the file names)")
+        ->check(check::OutputFolder);
     sub.footer(std::string("Nearest equivalents: ") + oned::kDistanceDefinition + ".");
   }
 

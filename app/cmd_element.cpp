@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
+#include "app/option_checks.hpp"
 #include "app/element_checkpoint_folder.hpp"
 #include "app/element_numerics_options.hpp"
 #include "app/gap_model_options.hpp"
@@ -87,71 +88,74 @@ class ElementCommand : public Command {
   void configure(CLI::App& sub) override {
     sub_ = &sub;
     sub.add_option("element", element_, "Element config: <machine>/<ID> (configs/elements) or a path")->required();
-    sub.add_option("--fz", o_.fz, "Opposing specific body force f_z [m/s^2] (Delta p = L rho f_z)");
-    sub.add_option("--speed-rpm", speed_rpm_, "Screw speed n [1/min]")->check(CLI::PositiveNumber);
-    sub.add_option("--density-kg-m3", o_.density, "Reference density rho0 [kg/m^3]")->check(CLI::PositiveNumber);
-    sub.add_option("--viscosity-Pa-s", o_.viscosity, "Dynamic viscosity eta [Pa s]")->check(CLI::PositiveNumber);
-    sub.add_option("--sound-speed-m-s", o_.sound_speed, "Artificial speed of sound c [m/s]")->check(CLI::PositiveNumber);
+    sub.add_option("--fz", o_.fz, "Opposing specific body force f_z [m/s^2] (Delta p = L rho f_z)")
+        ->check(check::Finite);
+    sub.add_option("--speed-rpm", speed_rpm_, "Screw speed n [1/min]")->check(check::Positive);
+    sub.add_option("--density-kg-m3", o_.density, "Reference density rho0 [kg/m^3]")->check(check::Positive);
+    sub.add_option("--viscosity-Pa-s", o_.viscosity, "Dynamic viscosity eta [Pa s]")->check(check::Positive);
+    sub.add_option("--sound-speed-m-s", o_.sound_speed, "Artificial speed of sound c [m/s]")->check(check::Positive);
     sub.add_option("--dx-mm", dx_mm_, "Particle spacing [mm] (rounded so the cell holds whole spacings)")
-        ->check(CLI::PositiveNumber);
-    sub.add_option("--h-over-dx", o_.h_over_dx, "Smoothing length h / dx")->check(CLI::Range(1.0, 2.0));
+        ->check(check::Positive);
+    sub.add_option("--h-over-dx", o_.h_over_dx, "Smoothing length h / dx")->check(check::InRange(1.0, 2.0));
     add_numerics_option(sub, numerics_);
-    sub.add_option("--pbg-Pa", o_.background_pressure, "Background pressure p_bg [Pa] (<0: thesis Table 3.2 value)");
+    sub.add_option("--pbg-Pa", o_.background_pressure, "Background pressure p_bg [Pa] (<0: thesis Table 3.2 value)")
+        ->check(check::Finite);
     sub.add_option("--packing-steps", o_.packing_steps,
                    "Steps of packing the start against the walls at rest before the flow (0: none)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(check::NonNegative);
     sub.add_option("--packing-pressure-Pa", o_.packing_pressure, "Constant pressure that packs the start [Pa]")
-        ->check(CLI::PositiveNumber);
+        ->check(check::Positive);
     sub.add_option("--start-density-ratio", o_.initial_density_ratio,
-                   "rho_init/rho0 of a dense initial lattice (0: plain lattice at dx; <0: thesis Table 3.2 rho_0 / rho)");
+                   "rho_init/rho0 of a dense initial lattice (0: plain lattice at dx; <0: thesis Table 3.2 rho_0 / rho)")
+        ->check(check::Finite);
     sub.add_flag("--hold-free-volume,!--no-hold-free-volume", o_.hold_free_volume,
                  "Plain lattice: particle mass rho0 V_free / N and sum m/rho held at V_free, so that the mean density stays rho0");
     add_element_numerics_options(sub, o_.dt_factor, cell_mm_, "the full element with --mixing", c_);
-    sub.add_option("--dt-s", o_.fixed_dt, "Fixed time step [s] (0: from the limits)")->check(CLI::NonNegativeNumber);
+    sub.add_option("--dt-s", o_.fixed_dt, "Fixed time step [s] (0: from the limits)")->check(check::NonNegative);
     sub.add_option("--kernel", kernel_, "SPH kernel")->check(CLI::IsMember({"cubic_spline", "wendland_c2"}));
     sub.add_option("--wall-table", o_.wall_table_spacing_over_dx,
                    "Spacing of the conveying screws' distance table / dx (0: exact helical distance at every query)")
-        ->check(CLI::Range(0.0, 0.5));
+        ->check(check::InRange(0.0, 0.5));
     sub.add_option("--neighbour-skin", o_.neighbour_skin_over_h,
                    "Skin of the neighbour lists / h (0: rebuilt at every step); changes the speed, not the result")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(check::InRange(0.0, 1.0));
     sub.add_option("--max-density-deviation", o_.max_density_deviation,
                    "Stop the run when max |rho/rho0 - 1| over the particles exceeds this")
-        ->check(CLI::Range(0.01, 1.0));
+        ->check(check::InRange(0.01, 1.0));
     sub.add_option("--repulsion-r0-over-dx", o_.repulsion_r0_over_dx,
                    "Range of the wall repulsion / dx (0: none; the wall's pressure term alone)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(check::InRange(0.0, 1.0));
     sub.add_option("--density-diffusion", o_.density_diffusion_delta, "Density diffusion delta of delta-SPH (Molteni & Colagrossi 2009; 0: plain continuity, as the thesis)")
-        ->check(CLI::Range(0.0, 1.0));
-    sub.add_option("--shifting", o_.shifting_over_tip_speed, kShiftingHelp)->check(CLI::Range(0.0, 10.0));
+        ->check(check::InRange(0.0, 1.0));
+    sub.add_option("--shifting", o_.shifting_over_tip_speed, kShiftingHelp)->check(check::InRange(0.0, 10.0));
     sub.add_flag("--tensile-control,!--no-tensile-control", o_.tensile_instability_control, kTensileControlHelp);
     add_gap_model_options(sub, o_.gap);
-    sub.add_option("--max-rev", c_.max_revolutions, "Revolutions at most (characteristic run)")->check(CLI::PositiveNumber);
+    sub.add_option("--max-rev", c_.max_revolutions, "Revolutions at most (characteristic run)")->check(check::Positive);
     sub.add_option("--min-rev", c_.min_revolutions, "Revolutions at least before stopping on convergence")
-        ->check(CLI::NonNegativeNumber);
+        ->check(check::NonNegative);
     sub.add_option("--tol", c_.tolerance.relative, "Stop when stderr/|mean| of V* and P* is below this")
-        ->check(CLI::PositiveNumber);
+        ->check(check::Positive);
     sub.add_option("--tol-abs-vstar", c_.tolerance.absolute, "Or when stderr(V*) is below this (for V* near 0)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(check::NonNegative);
     sub.add_flag("--mixing", c_.mixing, "Set axial, cross and quarter tracers and sample their segregation");
     sub.add_option("--tracer-start-rev", c_.tracer_start_revolutions, "Revolutions before the tracers are set")
-        ->check(CLI::NonNegativeNumber);
+        ->check(check::NonNegative);
     sub.add_option("--mixing-rev", c_.mixing_revolutions, "Revolutions simulated after the tracers are set")
-        ->check(CLI::PositiveNumber);
-    sub.add_option("--box-mm", box_mm_, "Edge of the cubic segregation sample boxes [mm]")->check(CLI::PositiveNumber);
+        ->check(check::Positive);
+    sub.add_option("--box-mm", box_mm_, "Edge of the cubic segregation sample boxes [mm]")->check(check::Positive);
     sub.add_option("--segregation-samples-per-rev", c_.segregation_samples_per_revolution,
                    "Segregation samples per revolution after the tracers are set")
-        ->check(CLI::Range(1, 100000));
+        ->check(check::InRange(1, 100000));
     sub.add_option("--vtp-every-rev", vtp_every_rev_,
                    "ParaView particle files (.vtp and a .pvd in <output>/particles) every this many revolutions "
                    "(0: none)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(check::NonNegative);
     checkpoint_opt_ = sub.add_option("--checkpoint-min", checkpoint_min_,
                                      "Write a checkpoint every this many minutes of wall time into .<output>.checkpoint/ "
                                      "beside the output folder, and resume from it when the same run is started again "
                                      "(0: none; default none with --vtp-every-rev)")
-                          ->check(CLI::NonNegativeNumber);
-    sub.add_option("-o,--output", out_, "Output folder (default out/element-<ID>-fz<f_z>)");
+                          ->check(check::NonNegative);
+    sub.add_option("-o,--output", out_, "Output folder (default out/element-<ID>-fz<f_z>)")->check(check::OutputFolder);
   }
 
   int run(const Context& ctx) override {

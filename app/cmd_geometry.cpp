@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
+#include "app/option_checks.hpp"
 #include "common/output.hpp"
 #include "common/plot.hpp"
 #include "sph/geometry/element_geometry.hpp"
@@ -35,9 +36,10 @@ class GeometryCommand : public Command {
     sub.add_flag("--json", json_,
                  "Print the derived quantities as one JSON object (A_free_mm2, V_free_mm3, length_mm, period_mm, "
                  "tip_angle_deg, channel_depth_mm, clearances and the smallest 3-D screw gap in mm)");
-    sub.add_option("--angle-deg", angle_deg_, "Screw rotation angle of the pictures, in the running sense [deg]");
-    sub.add_option("--z-mm", z_mm_, "Axial position of the cross-section picture [mm]");
-    sub.add_option("-o,--output", output_, "Output folder (default out/geometry-<element>)");
+    sub.add_option("--angle-deg", angle_deg_, "Screw rotation angle of the pictures, in the running sense [deg]")
+        ->check(check::Finite);
+    sub.add_option("--z-mm", z_mm_, "Axial position of the cross-section picture [mm]")->check(check::Finite);
+    sub.add_option("-o,--output", output_, "Output folder (default out/geometry-<element>)")->check(check::OutputFolder);
   }
 
   int run(const Context& ctx) override {

@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
+#include "app/option_checks.hpp"
 #include "common/config.hpp"
 #include "common/output.hpp"
 #include "onedmodel/element_library.hpp"
@@ -27,18 +28,19 @@ class RunCommand : public Command {
   void configure(CLI::App& sub) override {
     sub.add_option("screw", screw_, "Screw configuration (path, or name in configs/screws)")->required();
     sub.add_option("--library", library_, "Element library JSON (default: the configuration's, else configs/library/<machine>.json)");
-    sub.add_option("-o,--output", output_, "Run folder (default: out/run-<screw name>)");
+    sub.add_option("-o,--output", output_, "Run folder (default: out/run-<screw name>)")
+        ->check(check::OutputFolder);
     sub.add_option("--feed-kg-h", feed_kg_h_, "Feed rate in kg/h, overrides operating_point.feed_kg_h")
-        ->check(CLI::PositiveNumber);
+        ->check(check::Positive);
     sub.add_option("--speed-rpm", speed_rpm_, "Screw speed in 1/min, overrides operating_point.speed_rpm")
-        ->check(CLI::PositiveNumber);
+        ->check(check::Positive);
     sub.add_option("--step-feed-kg-h", step_feed_kg_h_, "Feed rate in kg/h after a step (transient run)")
-        ->check(CLI::PositiveNumber);
+        ->check(check::Positive);
     sub.add_option("--step-speed-rpm", step_speed_rpm_, "Screw speed in 1/min after a step (transient run)")
-        ->check(CLI::PositiveNumber);
+        ->check(check::Positive);
     sub.add_option("--step-at-s", step_at_s_,
                    "Time of the step in s after start-up from an empty screw (default: once steady)")
-        ->check(CLI::PositiveNumber);
+        ->check(check::Positive);
   }
 
   int run(const Context& ctx) override {

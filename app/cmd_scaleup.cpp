@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
+#include "app/option_checks.hpp"
 #include "common/config.hpp"
 #include "common/output.hpp"
 #include "onedmodel/element_library.hpp"
@@ -31,10 +32,11 @@ class ScaleupCommand : public Command {
     sub.add_option("--screw-to", screw_to_,
                    "Screw configuration on the target machine (default: derived, each element its nearest equivalent)");
     sub.add_option("--feed-kg-h", feed_kg_h_, "Process feed rate in kg/h, overrides operating_point.feed_kg_h")
-        ->check(CLI::PositiveNumber);
+        ->check(check::Positive);
     sub.add_option("--speed-rpm", speed_rpm_, "Process screw speed in 1/min, overrides operating_point.speed_rpm")
-        ->check(CLI::PositiveNumber);
-    sub.add_option("-o,--output", output_, "Run folder (default: out/scaleup-<screw name>)");
+        ->check(check::Positive);
+    sub.add_option("-o,--output", output_, "Run folder (default: out/scaleup-<screw name>)")
+        ->check(check::OutputFolder);
     sub.footer(
         "Rules (all keep V* = Q/(n D^3)): equal_vstar n2 = n1; equal_tip_speed n2 = n1 D1/D2; equal_sme and "
         "equal_residence_time solve n2 with the 1-D model. A derived target screw maps each element to its nearest "

@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
+#include "app/option_checks.hpp"
 #include "common/config.hpp"
 #include "common/errors.hpp"
 #include "common/output.hpp"
@@ -25,11 +26,11 @@ class SphCommand : public Command {
  public:
   void configure(CLI::App& sub) override {
     sub.add_option("scene", scene_, "Scene file (path, or name in configs/scenes)")->required();
-    sub.add_option("-o,--output", out_, "Run folder (default out/sph-<scene>)");
+    sub.add_option("-o,--output", out_, "Run folder (default out/sph-<scene>)")->check(check::OutputFolder);
     sub.add_flag("--resume", resume_, "Continue from the run folder's checkpoint.bin");
     sub.add_flag("--vtk", vtk_, "Write ParaView particle files (.vtp series and .pvd) even if the scene does not ask");
     sub.add_option("--stop-at-step", stop_at_, "Write a checkpoint and stop at this step [steps]")
-        ->check(CLI::NonNegativeNumber);
+        ->check(check::NonNegative);
   }
 
   int run(const Context& ctx) override {
@@ -38,6 +39,7 @@ class SphCommand : public Command {
     auto scene = sph::load_scene(path);
     if (vtk_) scene.output.vtk = true;
     sph::Simulation sim(scene.setup);  // validates the set-up before anything is written
+    sph::require_feasible_run(scene, sim);
     const auto dir = out_.empty() ? default_output_dir("sph", path.stem().string()) : std::filesystem::path(out_);
     if (resume_ && !std::filesystem::exists(dir / sph::kCheckpointFile))
       throw InputError("--resume: no " + (dir / sph::kCheckpointFile).string() + " to resume from");

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "app/option_checks.hpp"
+
 namespace tsesim::app {
 
 void add_gap_model_options(CLI::App& sub, sph::GapModel& gap) {
@@ -11,7 +13,7 @@ void add_gap_model_options(CLI::App& sub, sph::GapModel& gap) {
   sub.add_option("--gap-threshold-over-dx", gap.threshold_over_dx,
                  fmt::format("With --gap-model: the gap width below which it acts [dx] (default {:g}; at most 4 h/dx)",
                              sph::GapModel{}.threshold_over_dx))
-      ->check(CLI::Range(0.05, 8.0));
+      ->check(check::InRange(0.05, 8.0));
 }
 
 }  // namespace tsesim::app

@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/command.hpp"
+#include "app/option_checks.hpp"
 #include "common/config.hpp"
 #include "common/errors.hpp"
 #include "common/progress.hpp"
@@ -36,7 +37,8 @@ int main(int argc, char** argv) {
   int threads = 0;
   cli.add_flag("-q,--quiet", ctx.quiet, "No progress output, warnings and errors only");
   cli.add_flag("-v,--verbose", verbose, "Debug messages");
-  cli.add_option("-j,--threads", threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)")->check(CLI::NonNegativeNumber);
+  cli.add_option("-j,--threads", threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)")
+      ->check(check::InRange(0, check::kMaxThreads));
 
   auto& registry = command_registry();
   std::sort(registry.begin(), registry.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
