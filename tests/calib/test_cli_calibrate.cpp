@@ -29,18 +29,19 @@ TEST(CalibCli, AnElementWhoseRunFailsLeavesNoLibraryAndNoCacheEntry) {
 TEST(CalibCli, BadRequestsAreInputErrors) {
   TempDir tmp;
   const std::string shipped = std::string(TSESIM_SOURCE_DIR) + "/configs/library/nano16.json";
+  const std::string library = (tmp.path() / "library.json").string();
   // Each request, and the part of the message that names what is wrong.
   const std::pair<std::string, std::string> refused[] = {
       {"--elements C99", "\"C99\" is not in the catalog"},
       {"--quick --output " + shipped, "--quick never writes the shipped library"},
-      {"--elements C15 --element-dx-mm C15=abc", "--element-dx-mm \"C15=abc\": expected ID=MM with a positive MM"},
+      {"--elements C15 --element-dx-mm C15=abc", "--element-dx-mm \"C15=abc\": expected ID=MM with MM a finite number > 0"},
       {"--elements C15 --element-repulsion-r0-over-dx K6O=0.1", "--element-repulsion-r0-over-dx K6O: nano16 has no such element"},
-      {"--elements C15 --element-pbg-Pa C15=-3", "--element-pbg-Pa \"C15=-3\": expected ID=PA with a positive PA"},
+      {"--elements C15 --element-pbg-Pa C15=-3", "--element-pbg-Pa \"C15=-3\": expected ID=PA with PA a finite number > 0"},
       {"--elements C15 --element-points C15=2.5", "--element-points C15=2.5: expected a whole number of points from 2 to 20"},
       {"--elements C15 --element-extra-points C15=1.5", "--element-extra-points C15=1.5: expected a whole number from 0 to 10"},
       {"--elements C15 --extra-points -1", "--extra-points"},
       {"--elements C15 --mixing-rev 0", "--mixing-rev"},
-      {"--elements C15 --element-mixing-rev C15=0", "--element-mixing-rev \"C15=0\": expected ID=R with a positive R"},
+      {"--elements C15 --element-mixing-rev C15=0", "--element-mixing-rev \"C15=0\": expected ID=R with R a finite number > 0"},
       {"--elements C15 --tol-abs-vstar -1e-3", "--tol-abs-vstar"},
       {"--elements C15 --tracer-start-rev -1", "--tracer-start-rev"},
       {"--elements C15 --viscosity-Pa-s 0", "--viscosity-Pa-s"},
@@ -51,22 +52,51 @@ TEST(CalibCli, BadRequestsAreInputErrors) {
       {"--elements C15 --window-tau 0", "--window-tau"},
       {"--elements C15 --spin-up-rev -1", "--spin-up-rev"},
       {"--elements C15 --element-spin-up-rev C15=-1",
-       "--element-spin-up-rev \"C15=-1\": expected ID=REV with a non-negative REV"},
-      {"--elements C15 --element-max-rev C15=0", "--element-max-rev \"C15=0\": expected ID=REV with a positive REV"},
+       "--element-spin-up-rev \"C15=-1\": expected ID=REV with REV a finite number >= 0"},
+      {"--elements C15 --element-max-rev C15=0", "--element-max-rev \"C15=0\": expected ID=REV with REV a finite number > 0"},
       {"--elements C15 --spin-up-rev 2 --max-rev 2", "C15: a spin-up of 2 rev (--spin-up-rev, --element-spin-up-rev) is not below "
                                          "its revolution limit of 2"},
   };
   for (const auto& [args, message] : refused) {
-    const auto r = run_tsesim("calibrate --machine nano16 " + args + " -o " + tmp.path().string());
+    // A library path of its own, so that no request meets the shipped library's refusal first.
+    const std::string output = args.find("--output") == std::string::npos ? " --output " + library : "";
+    const auto r = run_tsesim("calibrate --machine nano16 " + args + output + " -o " + tmp.path().string());
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
   }
   // The plan and mixing options parse: the error is then the unknown element's.
   const auto parsed = run_tsesim("calibrate --machine nano16 --elements C99 --extra-points 0 --element-extra-points "
                                  "C99=0 --mixing-rev 1.5 --tol-abs-vstar 1e-3 --tracer-start-rev 0.1 --box-mm 0.8 --cached-only "
-                                 "--viscosity-Pa-s 0.3 --dt-factor 0.5 --cell-length-mm 15 --window-tau 3 --min-tau 5 -o " +
+                                 "--viscosity-Pa-s 0.3 --dt-factor 0.5 --cell-length-mm 15 --window-tau 3 --min-tau 5 "
+                                 "--output " + library + " -o " +
                                  tmp.path().string());
   EXPECT_NE(parsed.output.find("\"C99\" is not in the catalog"), std::string::npos) << parsed.output;
+}
+
+TEST(CalibCli, AnExistingLibraryIsReplacedOnlyWithReplaceLibraryWhichKeepsTheOldOneBesideIt) {
+  // C15 of the shipped NANO16 library, refitted from a copy of its cached runs (nothing is simulated).
+  TempDir tmp;
+  fs::create_directories(tmp.path() / "runs");
+  for (const auto& e : fs::directory_iterator(std::string(TSESIM_SOURCE_DIR) + "/configs/library/runs/nano16"))
+    if (e.path().filename().string().rfind("C15_", 0) == 0) fs::copy_file(e.path(), tmp.path() / "runs" / e.path().filename());
+  const fs::path library = tmp.path() / "library.json";
+  std::ofstream(library) << "{\"previous\": true}\n";
+  const std::string command =
+      "-q calibrate --machine nano16 --elements C15 --dx-mm 0.4 --points 3 --box-mm 0.8333 --tracer-start-rev 0.1 "
+      "--mixing-rev 2 --element-mixing-rev C15=5 --warm-start --cached-only --cache " + (tmp.path() / "runs").string() +
+      " --output " + library.string() + " -o " + (tmp.path() / "plots").string();
+  const auto refused = run_tsesim(command);
+  EXPECT_EQ(refused.code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("give --replace-library"), std::string::npos) << refused.output;
+  EXPECT_FALSE(fs::exists(tmp.path() / "plots"));
+  const auto replaced = run_tsesim(command + " --replace-library");
+  ASSERT_EQ(replaced.code, 0) << replaced.output;
+  std::ifstream backup(tmp.path() / "library.json.bak");
+  std::string previous;
+  std::getline(backup, previous);
+  EXPECT_EQ(previous, "{\"previous\": true}");
+  std::ifstream is(library);
+  EXPECT_EQ(nlohmann::json::parse(is).at("elements").at(0).at("name"), "C15");
 }
 
 TEST(CalibCli, QuickIsTheLibrarysNumericsAtACoarseSpacingAndAGivenOptionWins) {
@@ -96,7 +126,8 @@ namespace {
 nlohmann::json campaign_inputs(const std::string& args) {
   TempDir tmp;
   const auto r = run_tsesim("-q calibrate --machine nano16 --cached-only --cache " + (tmp.path() / "runs").string() +
-                            " " + args + " -o " + tmp.path().string());
+                            " " + args + " --output " + (tmp.path() / "library.json").string() + " -o " +
+                            tmp.path().string());
   EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
   std::ifstream is(tmp.path() / "run.json");
   return nlohmann::json::parse(is).at("inputs");
@@ -107,7 +138,8 @@ TEST(CalibCli, TheLibrarysCommandNarrowedToOneElementIgnoresTheOthersSettings) {
   // What the README does to rerun one element: its --element-* options for K30 and K60 are idle, not errors.
   TempDir tmp;
   const auto r = run_tsesim("calibrate --machine nano16 --cached-only --cache " + (tmp.path() / "runs").string() +
-                                " --elements C15 --element-points K60=2 --element-mixing-rev K30=5 -o " +
+                                " --elements C15 --element-points K60=2 --element-mixing-rev K30=5 --output " +
+                                (tmp.path() / "library.json").string() + " -o " +
                                 tmp.path().string());
   EXPECT_EQ(r.code, 2) << r.output;  // --cached-only with nothing cached
   EXPECT_NE(r.output.find("--element-points K60: ignored, the element is not simulated in this campaign"),

@@ -48,6 +48,36 @@ TEST(Config, UnknownKeyIsNamed) {
   EXPECT_NE(e.problem().find("unknown key"), std::string::npos);
 }
 
+TEST(Config, AMisspeltRequiredKeyIsNamedWithTheKeyItMeant) {
+  Node n = parse(R"({"pich_mm": 15})", "e.json");
+  auto e = capture([&] { n.number("pitch_mm", Range::positive()); });
+  EXPECT_EQ(e.pointer(), "/pich_mm");
+  EXPECT_NE(e.problem().find("unknown key; did you mean \"pitch_mm\""), std::string::npos) << e.problem();
+}
+
+TEST(Config, AnUnknownKeyIsOfferedTheNearestAbsentKeyAskedFor) {
+  Node n = parse(R"({"lenght_mm": 15})", "e.json");
+  n.number_or("length_mm", 1.0);
+  n.number_or("width_mm", 1.0);
+  auto e = capture([&] { n.done(); });
+  EXPECT_EQ(e.pointer(), "/lenght_mm");
+  EXPECT_NE(e.problem().find("did you mean \"length_mm\"?"), std::string::npos) << e.problem();
+  Node far = parse(R"({"colour": 1})", "e.json");
+  far.number_or("length_mm", 1.0);
+  EXPECT_EQ(capture([&] { far.done(); }).problem(), "unknown key (misspelt, or not valid here)");
+}
+
+TEST(Config, ANumberBeyondADoubleIsNamedByItsPointer) {
+  for (const auto& [text, pointer] : {std::pair{R"({"a": {"b": [1, 2, 1e400]}})", "/a/b/2"},
+                                      {R"({"a": [{"x": 1}, {"y": -1e999}]})", "/a/1/y"},
+                                      {R"({"p~q/r": 1e309})", "/p~0q~1r"}}) {
+    auto e = capture([&] { parse(text, "big.json"); });
+    EXPECT_EQ(e.file(), "big.json");
+    EXPECT_EQ(e.pointer(), pointer) << text;
+    EXPECT_NE(e.problem().find("beyond the range of a double"), std::string::npos) << e.problem();
+  }
+}
+
 TEST(Config, MissingKeyIsNamed) {
   Node n = parse(R"({"nested": {}})", "m.json");
   auto e = capture([&] { n.object("nested").number("gap_mm", Range::positive()); });
