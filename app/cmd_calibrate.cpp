@@ -44,7 +44,9 @@ class CalibrateCommand : public Command {
  public:
   void configure(CLI::App& sub) override {
     sub_ = &sub;
-    sub.add_option("--machine", machine_, "Machine (configs/machines/<name>.json), e.g. nano16")->required();
+    sub.add_option("--machine", machine_, "Machine (configs/machines/<name>.json), e.g. nano16")
+        ->required()
+        ->check(check::PlainName);
     sub.add_option("--elements", elements_, "Elements to calibrate, comma separated; <ID>-LH is derived from <ID> "
                                             "by mirror symmetry (default: the machine's whole catalog); the --element-* settings of "
                                             "other elements are ignored")

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "common/output.hpp"
+
 namespace tsesim::app::check {
 
 namespace {
@@ -43,5 +45,15 @@ const CLI::Validator OutputFolder(
       return {};
     },
     "FOLDER");
+
+const CLI::Validator PlainName(
+    [](std::string& input) -> std::string {
+      if (input.empty() || safe_file_name(input) != input)
+        return fmt::format("expected a plain name (letters, digits and \"-_.+=\", not starting with \".\"), found "
+                           "\"{}\"",
+                           input);
+      return {};
+    },
+    "NAME");
 
 }  // namespace tsesim::app::check

@@ -19,6 +19,10 @@ inline CLI::Validator InRange(double lo, double hi) { return number(config::Rang
 // An output folder: absent (it is made at the end) or a folder, never a file that the run would fail on at the end.
 extern const CLI::Validator OutputFolder;
 
+// A name that becomes part of a path (a machine): one plain file name, so that nothing written under it leaves its
+// folder.
+extern const CLI::Validator PlainName;
+
 // The most OpenMP threads -j accepts: far above any one machine's cores, below what the runtime fails on.
 inline constexpr int kMaxThreads = 1024;
 

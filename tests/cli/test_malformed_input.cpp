@@ -104,7 +104,11 @@ INSTANTIATE_TEST_SUITE_P(
         CliCase{"calibrate --machine nano16 --elements C15 --quick -o {out} --element-pbg-Pa K60=1e400",
                 "--element-pbg-Pa"},
         CliCase{"calibrate --machine nano16 --elements C15 --quick -o {out} --element-points K60=2x",
-                "--element-points"}));
+                "--element-points"},
+        CliCase{"calibrate --machine ../../../tmp/nano16 --elements C15 --quick -o {out}",
+                "--machine: expected a plain name"},
+        // A body force that makes dt absurdly small: refused with the step estimate before the run.
+        CliCase{kElement + "--fz 1e300", "steps, more than the limit of 1e+09"}));
 
 // Every FLOAT option of every subcommand, as its --help lists them, refuses NaN: none is left unchecked.
 TEST(CliValues, EveryNumberOptionOfEverySubcommandRefusesNan) {
