@@ -37,25 +37,24 @@ const char* type_name(const json& v) {
   }
 }
 
-// Levenshtein distance: the fewest insertions, deletions and substitutions that turn `a` into `b`.
+// Edit distance with transpositions (optimal string alignment): the fewest insertions, deletions, substitutions
+// and swaps of neighbours that turn `a` into `b`; "hnad" is one from "hand".
 std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
-  }
-  return row[b.size()];
+  return d[a.size()][b.size()];
 }
 
-// Close enough to be a misspelling: a third of the longer key may differ, and at least one character.
+// Close enough to be a misspelling: a third of the longer key may differ. Keys of one or two characters ("A1",
+// "A2") never are, since they differ from their valid neighbours by one.
 bool similar(std::string_view a, std::string_view b) {
-  return edit_distance(a, b) <= std::max<std::size_t>(1, std::max(a.size(), b.size()) / 3);
+  return edit_distance(a, b) <= std::max(a.size(), b.size()) / 3;
 }
 
 std::string fmt_num(double v) {
@@ -150,7 +149,7 @@ std::optional<std::string> Node::absent_key_like(std::string_view key) const {
 void Node::missing(std::string_view key, const std::string& expected) const {
   // A misspelling of the key is the likelier mistake than leaving it out; name the misspelt key, as done() would.
   if (const auto typo = unread_key_like(key))
-    fail(*typo, fmt::format("unknown key; did you mean \"{}\" ({})?", key, expected));
+    fail(*typo, fmt::format("unknown key; did you mean \"{}\"? (missing; expected {})", key, expected));
   fail(key, fmt::format("missing key; expected {}", expected));
 }
 

@@ -62,6 +62,12 @@ TEST(Config, AnUnknownKeyIsOfferedTheNearestAbsentKeyAskedFor) {
   auto e = capture([&] { n.done(); });
   EXPECT_EQ(e.pointer(), "/lenght_mm");
   EXPECT_NE(e.problem().find("did you mean \"length_mm\"?"), std::string::npos) << e.problem();
+  Node swapped = parse(R"({"hnad": "left"})", "e.json");
+  swapped.choice_or("hand", "right", {"right", "left"});
+  EXPECT_NE(capture([&] { swapped.done(); }).problem().find("did you mean \"hand\"?"), std::string::npos);
+  // A two-character key is one edit from its valid neighbours: a missing A1 beside A2 is missing, A2 is no typo.
+  Node coefficients = parse(R"({"A2": 1})", "e.json");
+  EXPECT_EQ(capture([&] { coefficients.number("A1"); }).pointer(), "/A1");
   Node far = parse(R"({"colour": 1})", "e.json");
   far.number_or("length_mm", 1.0);
   EXPECT_EQ(capture([&] { far.done(); }).problem(), "unknown key (misspelt, or not valid here)");
