@@ -21,9 +21,9 @@ using geometry::Vec3;
 
 long layers_across(double g) { return std::max(1L, std::lround(g / kDx)); }
 
-// The viscous time of a run: long enough, times the run's viscous times, for the slowest resolved mode,
-// exp(-pi^2 nu t/g^2), and for the sound to cross the periodic cell a few times; the model's drag relaxes within a
-// few steps.
+// One viscous time of a gap case, w^2/nu with w at least 4 dx: a run of a few is long enough for the slowest resolved
+// mode, exp(-pi^2 nu t/g^2), and for the sound to cross the periodic cell a few times; the model's drag relaxes
+// within a few steps.
 double viscous_time(double g) {
   const double w = std::max(g, 4.0 * kDx);
   return w * w / kNu;

@@ -16,7 +16,9 @@ double TimeStepLimits::smallest() const { return std::min({cfl, viscous, body_fo
 
 TimeStepLimits time_step_limits(const Fluid& f, const Numerics& n, const Vec3& body_force) {
   const double h = n.h_over_dx * n.dx;
-  const double fmax = body_force.norm();
+  // norm() overflows from about 1e154 m/s^2 on; the scaled norm keeps such a force's limit (tiny, not zero) for the
+  // message that refuses the run.
+  const double fmax = std::isinf(body_force.norm()) ? body_force.stableNorm() : body_force.norm();
   return {0.25 * h / f.sound_speed, 0.125 * f.density * h * h / f.viscosity,
           fmax > 0.0 ? 0.25 * std::sqrt(h / fmax) : std::numeric_limits<double>::infinity()};
 }
