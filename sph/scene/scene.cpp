@@ -49,7 +49,7 @@ geometry::WallPtr load_wall(const Node& w, double max_speed) {
   geometry::WallPtr wall;
   if (type == "plane") {
     const Vec3 velocity = vec3_or(w, "velocity_m_s", 1.0);
-    require_wall_speed(w, "velocity_m_s", velocity.norm(), max_speed);
+    require_wall_speed(w, "velocity_m_s", velocity.stableNorm(), max_speed);
     wall = std::make_shared<geometry::PlaneWall>(name, vec3(w, "point_mm", kMm), direction(w, "normal"), velocity);
   } else {
     const double omega = w.number_or("speed_rpm", 0.0) * 2.0 * kPi / 60.0;
