@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "support/run_tsesim.hpp"
@@ -33,6 +34,19 @@ std::set<std::string> listing(const fs::path& dir) {
   std::set<std::string> s;
   for (const auto& e : fs::recursive_directory_iterator(dir)) s.insert(e.path().string());
   return s;
+}
+
+// A test name from the case's index and the words it expects: "07_speed_rpm_expected_a_finite_number_0_found".
+std::string case_name(std::size_t index, const std::string& words) {
+  std::string name = fmt::format("{:02d}_", index);
+  for (char c : words) {
+    const bool word = std::isalnum(static_cast<unsigned char>(c));
+    if (word) name += c;
+    else if (name.back() != '_') name += '_';
+    if (name.size() >= 48) break;
+  }
+  while (name.back() == '_') name.pop_back();
+  return name;
 }
 
 // A refusal: exit 2, the message names `what`, no DBL_MAX spelt out in digits.
@@ -108,7 +122,8 @@ INSTANTIATE_TEST_SUITE_P(
         CliCase{"calibrate --machine ../../../tmp/nano16 --elements C15 --quick -o {out}",
                 "--machine: expected a plain name"},
         // A body force that makes dt absurdly small: refused with the step estimate before the run.
-        CliCase{kElement + "--fz 1e300", "steps, more than the limit of 1e+09"}));
+        CliCase{kElement + "--fz 1e300", "steps, more than the limit of 1e+09"}),
+    [](const ::testing::TestParamInfo<CliCase>& info) { return case_name(info.index, info.param.named); });
 
 // Every FLOAT option of every subcommand, as its --help lists them, refuses NaN: none is left unchecked.
 TEST(CliValues, EveryNumberOptionOfEverySubcommandRefusesNan) {
@@ -226,7 +241,8 @@ INSTANTIATE_TEST_SUITE_P(
         FileCase{kSph, scene("", "[3.125, 0, 0]", "0.1", R"(, "viscosity_Pa_S": 2)"),
                  "/fluid/viscosity_Pa_S: unknown key"},
         FileCase{kLibraryRun, library_with_A1("1e400"), "/elements/0/characteristic/A1"},
-        FileCase{kLibraryRun, library_with_A1("\"fast\""), "/elements/0/characteristic/A1"}));
+        FileCase{kLibraryRun, library_with_A1("\"fast\""), "/elements/0/characteristic/A1"}),
+    [](const ::testing::TestParamInfo<FileCase>& info) { return case_name(info.index, info.param.named); });
 
 // ---------------------------------------------------------------------------------------------------------------
 // Output paths.
