@@ -51,7 +51,8 @@ class CalibrateCommand : public Command {
                                             "by mirror symmetry (default: the machine's whole catalog); the --element-* settings of "
                                             "other elements are ignored")
         ->delimiter(',');
-    sub.add_option("--cache", cache_, "Folder of finished runs (default configs/library/runs/<machine>)");
+    sub.add_option("--cache", cache_, "Folder of finished runs (default configs/library/runs/<machine>)")
+        ->check(check::OutputFolder);
     sub.add_option("--checkpoint-min", checkpoint_min_,
                    "A run writes a checkpoint every this many minutes of wall time into <cache>/partial/, and a "
                    "later campaign with the same request resumes it; 0: none")

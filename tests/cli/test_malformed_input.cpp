@@ -250,12 +250,15 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(OutputPaths, AnOutputThatIsAFileIsRefusedBeforeAnyWork) {
   TempDir tmp;
   const auto file = write(tmp.path(), "taken", "keep me");
+  // Each command ends with the option that is given the file.
   for (const std::string& command :
-       {std::string("geometry nano16/C15"), std::string("element nano16/C15 --max-rev 1000"),
-        "sph " + src("configs/scenes/poiseuille_channel.json"),
-        "run " + src("configs/screws/nano16_hme.json") + " --library " + src("tests/onedmodel/data/test_library.json"),
-        std::string("calibrate --machine nano16 --elements C15 --quick")}) {
-    const auto r = tsesim::testing::run_tsesim(command + " -o " + file.string());
+       {std::string("geometry nano16/C15 -o"), std::string("element nano16/C15 --max-rev 1000 -o"),
+        "sph " + src("configs/scenes/poiseuille_channel.json") + " -o",
+        "run " + src("configs/screws/nano16_hme.json") + " --library " + src("tests/onedmodel/data/test_library.json") +
+            " -o",
+        std::string("calibrate --machine nano16 --elements C15 --quick -o"),
+        "calibrate --machine nano16 --elements C15 --quick -o " + (tmp.path() / "plots").string() + " --cache"}) {
+    const auto r = tsesim::testing::run_tsesim(command + " " + file.string());
     expect_refused(r, file.string() + " exists and is not a folder");
   }
   std::ifstream in(file);
