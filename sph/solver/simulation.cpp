@@ -16,7 +16,9 @@ double TimeStepLimits::smallest() const { return std::min({cfl, viscous, body_fo
 
 TimeStepLimits time_step_limits(const Fluid& f, const Numerics& n, const Vec3& body_force) {
   const double h = n.h_over_dx * n.dx;
-  const double fmax = body_force.norm();
+  // norm() overflows from about 1e154 m/s^2 on; the scaled norm keeps such a force's limit (tiny, not zero) for the
+  // message that refuses the run.
+  const double fmax = std::isinf(body_force.norm()) ? body_force.stableNorm() : body_force.norm();
   return {0.25 * h / f.sound_speed, 0.125 * f.density * h * h / f.viscosity,
           fmax > 0.0 ? 0.25 * std::sqrt(h / fmax) : std::numeric_limits<double>::infinity()};
 }
@@ -114,6 +116,20 @@ Simulation::Simulation(Setup setup)
   }
   pair_sums_.assign(static_cast<std::size_t>(threads_) * n * pair_sum_width(!shift_x_.empty(), gap_enabled_), 0.0);
   start_from_state();
+}
+
+void Simulation::require_steps_within_limit(double duration, const std::string& what) const {
+  const double steps = duration / dt_;
+  if (steps <= kMaxRunSteps) return;
+  const auto limits = time_step_limits(s_.fluid, s_.numerics, s_.body_force);
+  const char* smallest = limits.smallest() == limits.body_force ? "body force (Eq. 3.25)"
+                         : limits.smallest() == limits.viscous  ? "viscous (Eq. 3.24)"
+                                                                : "CFL (Eq. 3.23)";
+  throw InputError(fmt::format("{}: {:.4g} s of simulated time at dt = {:.4g} s would take {:.3g} steps, more than the "
+                               "limit of {:.0e}; dt is set by the {} limit (CFL {:.4g} s, viscous {:.4g} s, body "
+                               "force {:.4g} s)",
+                               what, duration, dt_, steps, kMaxRunSteps, smallest, limits.cfl, limits.viscous,
+                               limits.body_force));
 }
 
 void Simulation::continue_flow_of(const Simulation& source) {
