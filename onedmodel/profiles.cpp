@@ -4,7 +4,6 @@
 #include <cmath>
 #include <set>
 
-
 namespace tsesim::oned {
 
 namespace {
@@ -37,8 +36,7 @@ std::vector<std::string> mixing_kinds(const Screw& screw, std::vector<MixingGap>
 SteadyProfiles evaluate_profiles(const FlowModel& model, const std::vector<double>& fill) {
   const auto& screw = model.screw();
   const std::size_t n = screw.cells();
-  const double D = screw.machine.bore_m, speed = model.operating_point().speed_rev_s;
-  const double nD3 = speed * D * D * D, rho = model.material().density_kg_m3, eta = model.viscosity();
+  const double rho = model.material().density_kg_m3, speed = model.operating_point().speed_rev_s;
   SteadyProfiles p;
   std::vector<double> flow(n + 1);
   model.face_flows(fill.data(), flow.data());
@@ -50,16 +48,17 @@ SteadyProfiles evaluate_profiles(const FlowModel& model, const std::vector<doubl
   p.power_W_per_m.resize(n);
   double volume = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const auto& ch = screw.spec_of_cell(i).ch;
     p.pressure_Pa[i] = model.pressure(fill[i]);
     p.throughput_m3_s[i] = 0.5 * (flow[i] + flow[i + 1]);
-    const double s = FlowModel::drag_factor(fill[i]);
-    const double v_star = fill[i] >= 1.0 ? p.throughput_m3_s[i] / nD3 : ch.drag_number();
-    p.power_W_per_m[i] = s * ch.power_number(v_star) * eta * speed * speed * D * D;
+    p.power_W_per_m[i] = model.power_W_per_m(screw.spec_of_cell(i).ch, fill[i], p.throughput_m3_s[i]);
     p.power_W += p.power_W_per_m[i] * screw.dz_m[i];
     volume += screw.volume_m3[i] * fill[i];
     p.max_imbalance = std::max(p.max_imbalance, std::abs(flow[i] - flow[i + 1]) / q);
   }
+  p.face_pressure_Pa.resize(n + 1);
+  for (std::size_t j = 0; j <= n; ++j) p.face_pressure_Pa[j] = model.face_pressure(fill.data(), j, flow[j]);
+  p.peak_pressure_Pa = std::max(*std::max_element(p.pressure_Pa.begin(), p.pressure_Pa.end()),
+                                *std::max_element(p.face_pressure_Pa.begin(), p.face_pressure_Pa.end()));
   p.holdup_kg = volume * rho;
   p.mean_residence_s = volume / q;
   p.sme_J_per_kg = p.power_W / p.throughput_kg_s;

@@ -24,7 +24,11 @@ struct MixingGap {
 };
 
 struct SteadyProfiles {
-  std::vector<double> fill, pressure_Pa, throughput_m3_s, power_W_per_m;
+  std::vector<double> fill, pressure_Pa, throughput_m3_s, power_W_per_m;  // per cell
+  // Per face (N + 1, feed to die): the pressure there from the full half cell beside it. The highest pressure
+  // of a filled zone stands at an element boundary, a face, not at a cell centre.
+  std::vector<double> face_pressure_Pa;
+  double peak_pressure_Pa = 0.0;  // over cells and faces
   double throughput_kg_s = 0.0;
   double power_W = 0.0;
   double sme_J_per_kg = 0.0;
@@ -38,8 +42,7 @@ struct SteadyProfiles {
   std::vector<MixingGap> mixing_skipped;  // kinds some element lacks
 };
 
-// Power per length: a full cell at its local V* from P* = B2 (1 - V*/B1) (or B0); a partially filled one
-// dissipates as the melt it holds, f P*(A1): the fraction f of the channel moves at free conveying.
+// Power per length as FlowModel::power_W_per_m gives it, each cell at its fill and throughput.
 SteadyProfiles evaluate_profiles(const FlowModel& model, const std::vector<double>& fill);
 
 }  // namespace tsesim::oned

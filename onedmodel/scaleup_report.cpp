@@ -23,12 +23,6 @@ double filled_length(ProcessRun& r) {
   for (const auto& e : r.analysis().elements) l += e.filled_length_m;
   return l;
 }
-double max_pressure(ProcessRun& r) {
-  double p = 0.0;
-  for (double x : r.profiles().pressure_Pa) p = std::max(p, x);
-  return p;
-}
-
 struct Quantity {
   const char* key;
   const char* label;
@@ -49,7 +43,7 @@ const Quantity kQuantities[] = {
      [](ProcessRun& r) { return r.profiles().holdup_kg / (density(r) * r.screw().free_volume_m3); }},
     {"filled_length_mm", "filled length", "mm", [](ProcessRun& r) { return filled_length(r) * 1e3; }},
     {"filled_length_over_D", "filled length / D", "-", [](ProcessRun& r) { return filled_length(r) / bore(r); }},
-    {"max_pressure_bar", "highest pressure", "bar", [](ProcessRun& r) { return max_pressure(r) * 1e-5; }},
+    {"max_pressure_bar", "highest pressure", "bar", [](ProcessRun& r) { return r.profiles().peak_pressure_Pa * 1e-5; }},
     {"die_pressure_bar", "die pressure", "bar", [](ProcessRun& r) { return r.profiles().die_pressure_Pa * 1e-5; }},
     {"power_W", "screw power", "W", [](ProcessRun& r) { return r.profiles().power_W; }},
     {"sme_kJ_per_kg", "specific mechanical energy", "kJ/kg", [](ProcessRun& r) { return r.profiles().sme_J_per_kg * 1e-3; }},

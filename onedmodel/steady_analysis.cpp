@@ -53,6 +53,23 @@ std::vector<FilledZone> zones_of(const Screw& screw, const SteadyAnalysis& a, co
   return zones;
 }
 
+// Over each element's full part the pressure is linear, so its mean is the pressure half way along it.
+void add_holdup_and_power(const FlowModel& model, SteadyAnalysis& a) {
+  const auto& screw = model.screw();
+  const double q = a.throughput_m3_s;
+  double volume = 0.0;
+  for (std::size_t k = 0; k < screw.elements.size(); ++k) {
+    const auto& e = screw.elements[k].spec;
+    const auto& s = a.elements[k];
+    const double full = s.filled_length_m, starved = e.length_m - full;
+    const double mean_p = s.p_out_Pa - 0.5 * s.gradient_Pa_per_m * full;
+    volume += e.free_area_m2 * (full * model.full_fill(mean_p) + starved * s.starved_fill);
+    a.power_W += model.power_W_per_m(e.ch, 1.0, q) * full + model.power_W_per_m(e.ch, s.starved_fill, q) * starved;
+    a.peak_pressure_Pa = std::max({a.peak_pressure_Pa, s.p_in_Pa, s.p_out_Pa});
+  }
+  a.holdup_kg = volume * model.material().density_kg_m3;
+}
+
 }  // namespace
 
 SteadyAnalysis analyse_steady(const FlowModel& model) {
@@ -79,6 +96,7 @@ SteadyAnalysis analyse_steady(const FlowModel& model) {
     s.p_in_Pa = p;
   }
   a.feed_port_pressure_Pa = p;
+  add_holdup_and_power(model, a);
   double built = 0.0;
   for (const auto& placed : screw.elements)
     built = std::max(0.0, built + line_of(model, placed.spec).gradient(q) * placed.spec.length_m);

@@ -30,6 +30,11 @@ struct SteadyAnalysis {
   double die_pressure_Pa = 0.0;       // K η Vdot, what the die needs
   double feed_port_pressure_Pa = 0.0; // > 0: the filled zone would reach the feed port
   double max_die_pressure_Pa = 0.0;   // the most the screw builds in front of the die at this throughput
+  double peak_pressure_Pa = 0.0;      // the highest pressure along the screw (at an element boundary)
+  // Melt mass in the screw: full parts compressed (FlowModel::full_fill), starved parts at their fill.
+  double holdup_kg = 0.0;
+  // Screw power: full parts at V* = throughput/(n D^3), starved parts f P*(A1) (FlowModel::power_W_per_m).
+  double power_W = 0.0;
   bool feasible() const { return feed_port_pressure_Pa <= 0.0; }
   // Why it cannot exist, with the numbers; empty when feasible.
   std::string problem;

@@ -103,20 +103,30 @@ TEST(SteadyState, IntegratedStateMatchesTheClosedForm) {
   const auto a = analyse_steady(model);
   EXPECT_NEAR(model.die_pressure(r->result.fill.data()) / a.die_pressure_Pa, 1.0, 1e-6);
   const auto prof = evaluate_profiles(model, r->result.fill);
+  // The peak, in front of the left-handed element, stands at an element boundary: a face, whose pressure the
+  // full half cells beside it give exactly.
+  EXPECT_NEAR(prof.peak_pressure_Pa / a.peak_pressure_Pa, 1.0, 1e-6);
   for (std::size_t e = 0; e < r->screw.elements.size(); ++e) {
     const double cell = r->screw.dz_m[r->screw.elements[e].first_cell];
     EXPECT_NEAR(prof.filled_length_m[e], a.elements[e].filled_length_m, cell + 1e-12) << "element " << e + 1;
   }
-  // Cell by cell the pressure is the closed form's to within the pressure change over one cell (first-order
-  // finite volumes put a zone's ends to within a cell).
-  double worst = 0.0, steepest = 0.0;
+  // Cell by cell: a full cell has the closed form's pressure at its centre, at any cell length, for the
+  // characteristics are linear in dp/dz (to 1e-6 of the peak: the steady tolerance and CVODE's accuracy of
+  // fill, 10 Pa). A zone's front is resolved to a cell: the partially filled cell in front of it misses at
+  // most the pressure rise over half a cell.
+  const double exact_to = 1e-6 * a.peak_pressure_Pa;
+  std::size_t full = 0;
   for (std::size_t i = 0; i < r->screw.cells(); ++i) {
     const double exact = a.pressure_at(r->screw, r->screw.z_mid(i));
-    worst = std::max(worst, std::abs(prof.pressure_Pa[i] - exact));
-    if (exact > 0.0 || prof.pressure_Pa[i] > 0.0)
-      steepest = std::max(steepest, std::abs(a.elements[r->screw.element_of[i]].gradient_Pa_per_m) * r->screw.dz_m[i]);
+    if (prof.pressure_Pa[i] > 0.0) {
+      EXPECT_NEAR(prof.pressure_Pa[i], exact, exact_to) << "cell " << i;
+      ++full;
+    } else {
+      const double half_cell = 0.5 * std::abs(a.elements[r->screw.element_of[i]].gradient_Pa_per_m) * r->screw.dz_m[i];
+      EXPECT_LE(exact, half_cell + exact_to) << "cell " << i;
+    }
   }
-  EXPECT_LT(worst, steepest);
+  EXPECT_GE(full, 10u);
 }
 
 TEST(SteadyState, MixednessFollowsRevolutionsInEachElement) {
