@@ -3,13 +3,14 @@
 #include <fmt/format.h>
 
 #include "common/errors.hpp"
+#include "onedmodel/cell_layout.hpp"
 
 namespace tsesim::oned {
 
 ProcessRun::ProcessRun(ScrewConfig cfg, const ElementLibrary& lib)
     : cfg_(std::move(cfg)),
       library_(lib.file),
-      screw_(build_screw(cfg_, lib)),
+      screw_(cut_for_zone_fronts(build_screw(cfg_, lib), cfg_.material, cfg_.die, cfg_.numerics, {cfg_.op})),
       sim_(screw_, cfg_.material, cfg_.die, cfg_.numerics),
       result_(sim_.run({Phase{cfg_.op}})),
       profiles_(evaluate_profiles(sim_.model(), result_.fill)),

@@ -60,10 +60,11 @@ struct Proposal {
   int simulations = 0;    // 1-D model runs the rule took (0: closed form)
 };
 
-// The mass imbalance to which a scale-up integrates every steady state. At the default 1e-7 the SME of two
-// exactly similar runs differed by 1.2e-7, at 1e-10 by 1.2e-10, and the NANO16 HME screw took no longer
-// (0.08 s against 0.1 s).
-inline constexpr double kScaleupSteadyTolerance = 1e-10;
+// The mass imbalance to which a scale-up integrates every steady state: the SME of two exactly similar runs
+// differs by about as much (1.2e-7 at the default 1e-7), and the rule solver asks for 1e-8. Not 1e-10: the
+// short cells at a zone front resolve the flow only to about 3e-10 of the throughput, for a fill near 1
+// holds the pressure to eps/κ.
+inline constexpr double kScaleupSteadyTolerance = 1e-9;
 
 // The operating point on machine 2 at V*1 and speed n2 (same melt density, so the feed scales as Q).
 OperatingPoint at_equal_vstar(const ScaleInput& in, double speed_rev_s);

@@ -69,4 +69,13 @@ Screw build_screw(const std::vector<std::string>& names, const ElementLibrary& l
   return s;
 }
 
+Screw recut(const Screw& screw, const std::vector<double>& cell_length_m) {
+  if (cell_length_m.size() != screw.elements.size())
+    throw InputError(fmt::format("{} cell lengths for a screw of {} elements", cell_length_m.size(), screw.elements.size()));
+  Screw s;
+  s.machine = screw.machine;
+  for (std::size_t e = 0; e < screw.elements.size(); ++e) place(s, screw.elements[e].spec, cell_length_m[e]);
+  return s;
+}
+
 }  // namespace tsesim::oned

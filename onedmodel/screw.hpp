@@ -36,4 +36,7 @@ Screw build_screw(const ScrewConfig& cfg, const ElementLibrary& lib);
 // The same from names alone (tests, benchmarks): elements in order, no configuration file.
 Screw build_screw(const std::vector<std::string>& names, const ElementLibrary& lib, double cell_length_m);
 
+// The same elements with element e cut into ceil(L_e / cell_length_m[e]) cells (at least two).
+Screw recut(const Screw& screw, const std::vector<double>& cell_length_m);
+
 }  // namespace tsesim::oned

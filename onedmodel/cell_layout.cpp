@@ -1,0 +1,23 @@
+#include "onedmodel/cell_layout.hpp"
+
+#include "onedmodel/flow_model.hpp"
+#include "onedmodel/steady_analysis.hpp"
+
+namespace tsesim::oned {
+
+Screw cut_for_zone_fronts(const Screw& screw, const Material& material, const Die& die, const Numerics& numerics,
+                          const std::vector<OperatingPoint>& points) {
+  std::vector<double> cell_length(screw.elements.size(), numerics.cell_length_m);
+  FlowModel model(screw, material, die, numerics.compressibility_per_Pa);
+  for (const auto& op : points) {
+    model.set_operating_point(op);
+    const SteadyAnalysis a = analyse_steady(model);
+    for (std::size_t e = 0; e < screw.elements.size(); ++e) {
+      const double full = a.elements[e].filled_length_m;
+      if (full > 0.0 && full < screw.elements[e].spec.length_m) cell_length[e] = numerics.cell_length_m / kFrontRefinement;
+    }
+  }
+  return recut(screw, cell_length);
+}
+
+}  // namespace tsesim::oned
