@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -46,6 +47,31 @@ std::string timeseries_csv(const std::vector<Sample>& series) {
   return s;
 }
 
+// The steady state's totals as integrated and in closed form (the exact answer of the model).
+struct Compared {
+  const char* key;
+  const char* label;
+  const char* unit;
+  double integrated, closed_form;
+  double relative() const { return integrated / closed_form - 1.0; }
+};
+
+std::vector<Compared> compared(const RunOutcome& r) {
+  const auto& p = r.profiles;
+  const auto& a = r.analysis;
+  return {{"die_pressure_bar", "die pressure", "bar", p.die_pressure_Pa * 1e-5, a.die_pressure_Pa * 1e-5},
+          {"max_pressure_bar", "peak pressure", "bar", p.peak_pressure_Pa * 1e-5, a.peak_pressure_Pa * 1e-5},
+          {"power_W", "screw power", "W", p.power_W, a.power_W},
+          {"holdup_g", "hold-up", "g", p.holdup_kg * 1e3, a.holdup_kg * 1e3}};
+}
+
+json closed_form_comparison(const RunOutcome& r) {
+  json j = json::object();
+  for (const auto& c : compared(r))
+    j[c.key] = {{"integrated", c.integrated}, {"closed_form", c.closed_form}, {"relative_difference", c.relative()}};
+  return j;
+}
+
 }  // namespace
 
 json summary_json(const RunOutcome& r) {
@@ -75,7 +101,6 @@ json summary_json(const RunOutcome& r) {
                         {"starved_fill", s.starved_fill},
                         {"filled_length_integrated_mm", p.filled_length_m[e] * 1e3}});
   }
-  const double max_p = *std::max_element(p.pressure_Pa.begin(), p.pressure_Pa.end());
   return {
       {"screw", r.config.name},
       {"machine", screw.machine.name},
@@ -99,7 +124,8 @@ json summary_json(const RunOutcome& r) {
       {"specific_energy_kWh_per_kg", p.sme_J_per_kg / 3.6e6},
       {"holdup_g", p.holdup_kg * 1e3},
       {"die_pressure_bar", p.die_pressure_Pa * 1e-5},
-      {"max_pressure_bar", max_p * 1e-5},
+      {"max_pressure_bar", p.peak_pressure_Pa * 1e-5},
+      {"integrated_vs_closed_form", closed_form_comparison(r)},
       {"filled_zones", zones},
       {"rtd",
        {{"mean_s", r.rtd.mean_s},
@@ -139,10 +165,10 @@ std::string summary_table(const RunOutcome& r) {
   row("elements / cells", fmt::format("{} / {}", r.model.screw().elements.size(), r.model.screw().cells()));
   row("feed / speed", fmt::format("{:.4g} kg/h at {:.4g} rpm", op.feed_kg_s * 3600.0, op.speed_rev_s * 60.0));
   row("throughput at the die", fmt::format("{:.6g} kg/h", p.throughput_kg_s * 3600.0));
-  row("die pressure", fmt::format("{:.4g} bar", p.die_pressure_Pa * 1e-5));
-  row("screw power", fmt::format("{:.4g} W", p.power_W));
+  for (const auto& c : compared(r))
+    row(c.label, fmt::format("{:.4g} {}   closed form {:.4g} {} ({:+.2f} %)", c.integrated, c.unit, c.closed_form, c.unit,
+                             c.relative() * 100.0));
   row("specific mechanical energy", fmt::format("{:.4g} kJ/kg ({:.4g} kWh/kg)", p.sme_J_per_kg * 1e-3, p.sme_J_per_kg / 3.6e6));
-  row("hold-up", fmt::format("{:.4g} g", p.holdup_kg * 1e3));
   row("mean residence time", fmt::format("{:.4g} s (σ {:.4g} s)", r.rtd.mean_s, std::sqrt(std::max(r.rtd.variance_s2, 0.0))));
   for (const auto& z : r.analysis.zones)
     row("filled zone", fmt::format("{:.1f}-{:.1f} mm, {:.1f} mm in front of {}", z.start_m * 1e3, z.end_m * 1e3,
