@@ -9,7 +9,9 @@
 
 #include "app/command.hpp"
 #include "common/config.hpp"
+#include "common/errors.hpp"
 #include "common/output.hpp"
+#include "onedmodel/cell_layout.hpp"
 #include "onedmodel/element_library.hpp"
 #include "onedmodel/process_simulation.hpp"
 #include "onedmodel/profiles.hpp"
@@ -36,6 +38,10 @@ class RunCommand : public Command {
         ->check(CLI::PositiveNumber);
     sub.add_option("--step-speed-rpm", step_speed_rpm_, "Screw speed in 1/min after a step (transient run)")
         ->check(CLI::PositiveNumber);
+    sub.add_option("--cell-mm", cell_mm_,
+                   fmt::format("Cell length in mm, overrides numerics.cell_length_mm (elements where a filled zone "
+                               "starts get cells {:g} times shorter)",
+                               oned::kFrontRefinement));
     sub.add_option("--step-at-s", step_at_s_,
                    "Time of the step in s after start-up from an empty screw (default: once steady)")
         ->check(CLI::PositiveNumber);
@@ -46,9 +52,14 @@ class RunCommand : public Command {
     ScrewConfig cfg = load_screw_config(config::resolve(screw_, "screws"));
     if (feed_kg_h_) cfg.op.feed_kg_s = *feed_kg_h_ / 3600.0;
     if (speed_rpm_) cfg.op.speed_rev_s = *speed_rpm_ / 60.0;
+    if (cell_mm_) {
+      // CLI11 reads "nan" and "inf" as numbers and its range checks let NaN through.
+      if (!(std::isfinite(*cell_mm_) && *cell_mm_ > 0.0))
+        throw InputError(fmt::format("--cell-mm: expected a finite cell length > 0 in mm, got {}", *cell_mm_));
+      cfg.numerics.cell_length_m = *cell_mm_ * 1e-3;
+    }
     const auto lib_path = library_path(cfg, library_);
     const ElementLibrary lib = load_library(lib_path);
-    const Screw screw = build_screw(cfg, lib);
 
     std::vector<Phase> phases{{cfg.op}};
     const bool step = step_feed_kg_h_ || step_speed_rpm_;
@@ -59,6 +70,9 @@ class RunCommand : public Command {
       if (step_speed_rpm_) after.speed_rev_s = *step_speed_rpm_ / 60.0;
       phases.push_back({after, step_at_s_ ? *step_at_s_ : std::nan("")});
     }
+    std::vector<OperatingPoint> points;
+    for (const auto& ph : phases) points.push_back(ph.op);
+    const Screw screw = cut_for_zone_fronts(build_screw(cfg, lib), cfg.material, cfg.die, cfg.numerics, points);
 
     ProcessSimulation sim(screw, cfg.material, cfg.die, cfg.numerics);
     const SimulationResult result = sim.run(phases);
@@ -97,7 +111,7 @@ class RunCommand : public Command {
 
  private:
   std::string screw_, library_, output_;
-  std::optional<double> feed_kg_h_, speed_rpm_, step_feed_kg_h_, step_speed_rpm_, step_at_s_;
+  std::optional<double> feed_kg_h_, speed_rpm_, cell_mm_, step_feed_kg_h_, step_speed_rpm_, step_at_s_;
 };
 
 }  // namespace

@@ -91,3 +91,34 @@ TEST(RunCommand, UnknownElementNamesItsEntry) {
   EXPECT_NE(r.output.find("/elements/4/element"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("K61"), std::string::npos) << r.output;
 }
+
+TEST(RunCommand, CellLengthMustBeFiniteAndPositive) {
+  for (const char* bad : {"nan", "inf", "0", "-2"}) {
+    const fs::path out = fresh("tsesim_run_bad_cell");
+    const auto r = run_cmd("run nano16_hme --library " + kLibrary + " --cell-mm " + bad + " -o " + out.string());
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("--cell-mm: expected a finite cell length > 0 in mm"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+  }
+}
+
+TEST(RunCommand, CellLengthOptionCutsTheCellsAndTheSummaryComparesWithTheClosedForm) {
+  const fs::path out = fresh("tsesim_run_cell");
+  const auto r = run_cmd("-q run nano16_hme --library " + kLibrary + " --cell-mm 2.5 -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream run_json(out / "run.json");
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(run_json)["inputs"]["cell_length_mm"].get<double>(), 2.5);
+  std::ifstream in(out / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  // Cells of at most 2.5 mm in each of the 21 elements make 162; the elements where a zone starts get more.
+  EXPECT_GT(s["cells"].get<int>(), 162);
+  for (const char* key : {"die_pressure_bar", "max_pressure_bar", "power_W", "holdup_g"}) {
+    const auto& c = s["integrated_vs_closed_form"][key];
+    EXPECT_DOUBLE_EQ(c["integrated"].get<double>(), s[key].get<double>()) << key;
+    EXPECT_NEAR(c["integrated"].get<double>() / c["closed_form"].get<double>(), 1.0, 0.005) << key;
+    EXPECT_NEAR(c["relative_difference"].get<double>(), c["integrated"].get<double>() / c["closed_form"].get<double>() - 1.0,
+                1e-12)
+        << key;
+  }
+  fs::remove_all(out);
+}
