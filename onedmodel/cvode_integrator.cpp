@@ -64,14 +64,14 @@ CvodeIntegrator::CvodeIntegrator(std::size_t n, Rhs rhs, double rtol, const std:
   m.LS = SUNLinSol_Band(m.y, m.J, m.ctx);
   m.check(CVodeSetLinearSolver(m.mem, m.LS, m.J), "linear solver");
   m.check(CVodeSetMaxNumSteps(m.mem, 200000), "max steps");
-  // A fresh Jacobian every step: a full cell's dp/df changes along the compression ramp, and Newton with a
-  // stale one stops short of the steady state by far more than a tight steady tolerance allows (a band
-  // Jacobian of bandwidth one costs three right-hand sides).
-  m.check(CVodeSetLSetupFrequency(m.mem, 1), "setup frequency");
-  m.check(CVodeSetJacEvalFrequency(m.mem, 1), "Jacobian frequency");
   // BDF beyond order 2 is not A-stable: where a zone front passes the short cells in front of a restriction
-  // (cells filling one after another through the rounded corner at f = 1) orders 3-5 ran out of steps.
+  // (cells filling one after another through the rounded corner at f = 1) a scale-up run at orders 3-5 never
+  // settled to its steady tolerance.
   m.check(CVodeSetMaxOrd(m.mem, 2), "max order");
+  // Newton to 1e-3 of the local error, not 0.1: a full cell's dp/df changes along the rounded corner at f = 1,
+  // and Newton with a stale Jacobian stopped so far short of the steady state that the flows never balanced to
+  // a scale-up's steady tolerance.
+  m.check(CVodeSetNonlinConvCoef(m.mem, 1e-3), "nonlinear convergence");
   m.check(CVodeSetErrHandlerFn(m.mem, [](int, const char*, const char*, char*, void*) {}, nullptr), "error handler");
 }
 
