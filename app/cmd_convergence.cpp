@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "app/command.hpp"
+#include "app/option_checks.hpp"
 #include "calib/spacing_convergence.hpp"
 #include "common/errors.hpp"
 #include "common/output.hpp"
@@ -21,8 +22,8 @@ class ConvergenceCommand : public Command {
                    "(repeatable, e.g. gap=a.json,b.json,c.json)")
         ->required();
     sub.add_option("--assumed-order", order_, "Order p of q0 + b dx^p used where a series has only two spacings")
-        ->check(CLI::Range(0.5, 4.0));
-    sub.add_option("-o,--output-dir", out_, "Run folder (default out/convergence-<element>)");
+        ->check(check::InRange(0.5, 4.0));
+    sub.add_option("-o,--output-dir", out_, "Run folder (default out/convergence-<element>)")->check(check::OutputFolder);
   }
 
   int run(const Context& ctx) override {
