@@ -53,6 +53,7 @@ std::optional<Extrapolation> extrapolate_to_zero_spacing(std::vector<SpacingValu
   if (pts.size() == 2) {
     const LineFit f = fit_at_order(pts, assumed_order);
     e.limit = f.q0;
+    e.slope = f.b;
     e.limit_stderr = std::sqrt(f.q0_variance);
     e.order = e.order_low = e.order_high = assumed_order;
     return e;
@@ -77,6 +78,7 @@ std::optional<Extrapolation> extrapolate_to_zero_spacing(std::vector<SpacingValu
       khi = std::max(khi, k);
     }
   e.limit = fits[best].q0;
+  e.slope = fits[best].b;
   const double order_spread = 0.5 * (hi - lo);
   e.limit_stderr = std::sqrt(fits[best].q0_variance + order_spread * order_spread);
   e.order = order_at(best);

@@ -17,6 +17,7 @@ struct SpacingValue {
 
 struct Extrapolation {
   double limit = 0.0;         // q0, the value at Δx -> 0
+  double slope = 0.0;         // b
   double limit_stderr = 0.0;  // its uncertainty (statistical and from the order)
   double order = 0.0;         // p: observed with three spacings or more, else the assumed one
   double order_low = 0.0, order_high = 0.0;  // the orders within one unit of the best chi2 (equal when assumed)

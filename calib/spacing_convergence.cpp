@@ -124,8 +124,7 @@ void write_convergence_files(RunFolder& folder, const std::string& element, cons
     for (const auto& v : c.values) csv += fmt::format("{},{},{:.9g},{:.9g},{:.9g}\n", c.series, c.coefficient, v.dx, v.value, v.stderr);
     if (!c.limit) continue;
     const auto& e = *c.limit;
-    const double top = c.values.back().dx, finest = e.finest_dx;
-    const double b = (e.finest_value - e.limit) / std::pow(finest, e.order);
+    const double top = c.values.back().dx, b = e.slope;
     for (int i = 0; i <= 40; ++i) {
       const double dx = top * i / 40.0;
       fits += fmt::format("{},{},{:.9g},{:.9g}\n", c.series, c.coefficient, dx, e.limit + b * std::pow(dx, e.order));

@@ -21,6 +21,7 @@ TEST(Richardson, RecoversTheLimitAndTheOrderOfAnExactSeries) {
     EXPECT_TRUE(e->order_observed);
     EXPECT_NEAR(e->order, p, 0.01) << p;
     EXPECT_NEAR(e->limit, 0.11, 1e-5) << p;
+    EXPECT_NEAR(e->slope, 0.05, 1e-3) << p;
     EXPECT_NEAR(e->finest_value, 0.11 + 0.05 * std::pow(0.2, p), 1e-12);
     EXPECT_NEAR(e->finest_relative_error(), 0.05 * std::pow(0.2, p) / 0.11, 1e-4);
   }

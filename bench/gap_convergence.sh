@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# C15's characteristic against the particle spacing, with and without the unresolved-gap model, extrapolated to zero
+# spacing (tsesim convergence). Every run is in the shipped run cache (configs/library/runs/nano16), so this refits
+# in seconds; --run computes the runs that are missing instead (hours on 2 cores for the finest spacings).
+# usage: bench/gap_convergence.sh [-o DIR] [--build DIR] [--run] [--element ID]
+set -euo pipefail
+REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+OUT="$REPO/out/gap-convergence" BUILD="$REPO/build" CACHED="--cached-only" ELEMENT=C15
+while [ $# -gt 0 ]; do
+  case $1 in
+  -o) OUT=${2:?-o needs a folder}; shift ;;
+  --build) BUILD=${2:?--build needs a folder}; shift ;;
+  --run) CACHED="" ;;
+  --element) ELEMENT=${2:?--element needs an ID}; shift ;;
+  *) echo "error: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+  shift
+done
+GAP_DX="0.6 0.5 0.4 0.3 0.25 0.2"
+RESOLVED_DX="0.6 0.5 0.4 0.3 0.15"
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+calibrate() {  # label dx extra-options...
+  local label=$1 dx=$2; shift 2
+  "$BUILD/tsesim" -q -j2 calibrate --machine nano16 --elements "$ELEMENT" --points 3 --extra-points 0 --dx-mm "$dx" \
+    --spin-up-rev 0 $CACHED --output "$WORK/$label-$dx.json" -o "$WORK/cal-$label-$dx" "$@" >"$WORK/$label-$dx.log" 2>&1 ||
+    { echo "calibrate $label at $dx mm failed:" >&2; tail -3 "$WORK/$label-$dx.log" >&2; exit 1; }
+  printf '%s' "$WORK/$label-$dx.json"
+}
+gap="" resolved=""
+for dx in $GAP_DX; do gap+="${gap:+,}$(calibrate gap "$dx" --gap-model)"; done
+for dx in $RESOLVED_DX; do resolved+="${resolved:+,}$(calibrate resolved "$dx")"; done
+rm -rf "$OUT"
+"$BUILD/tsesim" convergence --element "$ELEMENT" --series "gap=$gap" --series "resolved=$resolved" -o "$OUT"
