@@ -55,12 +55,7 @@ class RunCommand : public Command {
     ScrewConfig cfg = load_screw_config(config::resolve(screw_, "screws"));
     if (feed_kg_h_) cfg.op.feed_kg_s = *feed_kg_h_ / 3600.0;
     if (speed_rpm_) cfg.op.speed_rev_s = *speed_rpm_ / 60.0;
-    if (cell_mm_) {
-      // CLI11 reads "nan" and "inf" as numbers and its range checks let NaN through.
-      if (!(std::isfinite(*cell_mm_) && *cell_mm_ > 0.0))
-        throw InputError(fmt::format("--cell-mm: expected a finite cell length > 0 in mm, got {}", *cell_mm_));
-      cfg.numerics.cell_length_m = *cell_mm_ * 1e-3;
-    }
+    if (cell_mm_) cfg.numerics.cell_length_m = *cell_mm_ * 1e-3;
     const auto lib_path = library_path(cfg, library_);
     const ElementLibrary lib = load_library(lib_path);
 

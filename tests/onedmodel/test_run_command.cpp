@@ -97,7 +97,7 @@ TEST(RunCommand, CellLengthMustBeFiniteAndPositive) {
     const fs::path out = fresh("tsesim_run_bad_cell");
     const auto r = run_cmd("run nano16_hme --library " + kLibrary + " --cell-mm " + bad + " -o " + out.string());
     EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
-    EXPECT_NE(r.output.find("--cell-mm: expected a finite cell length > 0 in mm"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--cell-mm: expected a finite number > 0"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out)) << bad;
   }
 }

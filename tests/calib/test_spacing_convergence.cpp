@@ -1,0 +1,58 @@
+// An element's coefficients read from libraries at several spacings and extrapolated to zero spacing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "calib/spacing_convergence.hpp"
+#include "common/errors.hpp"
+#include "support/temp_dir.hpp"
+
+namespace tsesim::calib {
+namespace {
+
+// A library holding one element whose A1 is 0.11 + 0.02 dx^2 (dx in mm) and whose A2 is 1e4 (1 - dx/2).
+std::filesystem::path library_at(const std::filesystem::path& dir, double dx, bool with_spacing = true) {
+  nlohmann::json e = {{"name", "C15"},
+                      {"characteristic",
+                       {{"A1", 0.11 + 0.02 * dx * dx}, {"A1_stderr", 1e-5}, {"A2", 1e4 * (1 - dx / 2)}, {"A2_stderr", 1.0}}}};
+  if (with_spacing) e["provenance"] = {{"dx_mm", dx}};
+  const auto path = dir / ("lib_" + std::to_string(dx) + ".json");
+  std::ofstream(path) << nlohmann::json{{"elements", {e}}}.dump();
+  return path;
+}
+
+TEST(SpacingConvergence, ExtrapolatesEachCoefficientOfEachSeries) {
+  testing::TempDir dir;
+  SpacingSeries s{"exact", {}};
+  for (double dx : {0.6, 0.4, 0.3, 0.2}) s.libraries.push_back(library_at(dir.path(), dx));
+  const auto c = spacing_convergence("C15", {s}, 1.0);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].coefficient, "A1");
+  ASSERT_TRUE(c[0].limit.has_value());
+  EXPECT_NEAR(c[0].limit->limit, 0.11, 1e-5);
+  EXPECT_NEAR(c[0].limit->order, 2.0, 0.02);
+  EXPECT_DOUBLE_EQ(c[0].values.front().dx, 0.2);  // finest first
+  EXPECT_NEAR(c[1].limit->limit, 1e4, 1.0);
+  EXPECT_NEAR(c[1].limit->order, 1.0, 0.02);
+  const auto j = convergence_json(c);
+  EXPECT_NEAR(j[0]["extrapolated"]["value"].get<double>(), 0.11, 1e-5);
+}
+
+TEST(SpacingConvergence, ALibraryWithoutTheElementOrItsSpacingIsNamed) {
+  testing::TempDir dir;
+  const auto bare = library_at(dir.path(), 0.3, false);
+  try {
+    spacing_convergence("C15", {{"x", {library_at(dir.path(), 0.4), bare}}}, 1.0);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(bare.filename().string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("dx_mm"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(spacing_convergence("C20", {{"x", {library_at(dir.path(), 0.4)}}}, 1.0), InputError);
+}
+
+}  // namespace
+}  // namespace tsesim::calib
