@@ -8,6 +8,7 @@
 
 #include "calib/spacing_convergence.hpp"
 #include "common/errors.hpp"
+#include "support/run_tsesim.hpp"
 #include "support/temp_dir.hpp"
 
 namespace tsesim::calib {
@@ -52,6 +53,22 @@ TEST(SpacingConvergence, ALibraryWithoutTheElementOrItsSpacingIsNamed) {
     EXPECT_NE(std::string(e.what()).find("dx_mm"), std::string::npos) << e.what();
   }
   EXPECT_THROW(spacing_convergence("C20", {{"x", {library_at(dir.path(), 0.4)}}}, 1.0), InputError);
+}
+
+TEST(SpacingConvergence, CommandWritesTheTableTheFilesAndRefusesAMalformedSeries) {
+  testing::TempDir dir;
+  std::string libs;
+  for (double dx : {0.6, 0.4, 0.3}) libs += (libs.empty() ? "" : ",") + library_at(dir.path(), dx).string();
+  const auto out = dir.path() / "run";
+  const auto r = testing::run_tsesim("convergence --element C15 --series exact=" + libs + " -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("exact"), std::string::npos) << r.output;
+  for (const char* f : {"convergence.csv", "convergence.json", "convergence.gp", "run.json"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  const auto bad = testing::run_tsesim("convergence --element C15 --series " + libs + " -o " + (dir.path() / "bad").string());
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--series"), std::string::npos) << bad.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad"));
 }
 
 }  // namespace
