@@ -16,7 +16,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-GAP_DX="0.6 0.5 0.4 0.3 0.25 0.2"
+GAP_DX="0.6 0.5 0.4 0.3 0.25 0.2 0.15"
 RESOLVED_DX="0.6 0.5 0.4 0.3 0.15"
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT

@@ -135,13 +135,14 @@ void Simulation::evaluate_rates_with() {
     far[w] = 2.0 * ((list_.radius() - list_.support()) + s_.walls[w]->max_surface_speed() * (t - clearance_time_));
   double pairs = 0.0, queries = 0.0;
   long inside = 0;
+  if constexpr (Gap)
+    for (auto& r : gap_records_) r.clear();  // all of them: a team may come with fewer threads than asked for
 
 #pragma omp parallel reduction(+ : pairs, queries, inside) num_threads(threads_)
   {
     double* wacc = wall_scratch_.data() + static_cast<std::size_t>(omp_get_thread_num()) * nwall * kWallSums;
     double* const sums = pair_sums_.data() + static_cast<std::size_t>(omp_get_thread_num()) * p.size() * width;
     std::vector<GapRecord>* const gaps = Gap ? &gap_records_[static_cast<std::size_t>(omp_get_thread_num())] : nullptr;
-    if constexpr (Gap) gaps->clear();
 #pragma omp for schedule(static)
     for (int i = list_.first(); i < list_.last(); ++i) {
       const double xi = p.x[i], yi = p.y[i], zi = p.z[i];
@@ -425,13 +426,15 @@ void Simulation::add_up_pair_sums() {
 void Simulation::apply_gap_model() {
   auto& p = p_;
   const double eta = s_.fluid.viscosity, dt = dt_;
-  const std::size_t nwall = s_.walls.size();
-  std::vector<double>& totals = gap_wall_sums_;
-  std::fill(totals.begin(), totals.end(), 0.0);
-#pragma omp parallel num_threads(threads_)
-  {
-    std::array<double, kMaxWalls * 4> local{};
-    for (const GapRecord& r : gap_records_[static_cast<std::size_t>(omp_get_thread_num())]) {
+  const std::size_t nwall = s_.walls.size(), blocks = gap_records_.size();
+  // Each block of records (one per thread of the evaluation) sums its tractions apart; the blocks are added in order
+  // afterwards, so the wall sums do not depend on which thread finished first.
+  std::vector<double>& sums = gap_wall_sums_;
+  std::fill(sums.begin(), sums.end(), 0.0);
+#pragma omp parallel for schedule(static, 1) num_threads(threads_)
+  for (std::size_t block = 0; block < blocks; ++block) {
+    double* const acc = sums.data() + block * 4 * nwall;
+    for (const GapRecord& r : gap_records_[block]) {
       const long i = r.particle;
       const Vec3 v(p.vtx[i], p.vty[i], p.vtz[i]);
       const Vec3 removed = r.drag.tangential(Vec3(pair_viscous_x_[i], pair_viscous_y_[i], pair_viscous_z_[i]));
@@ -442,22 +445,21 @@ void Simulation::apply_gap_model() {
       const double rho = p.rhot[i];
       const GapTractions tr = gap_tractions(r.contact, r.drag, v, mass_ / rho, rho, eta);
       const Vec3 passed_on = 0.5 * mass_ * removed;
-      const std::pair<std::size_t, Vec3> on[2] = {{r.wall1, tr.on_wall1 + passed_on}, {r.wall2, tr.on_wall2 + passed_on}};
-      const Vec3 arm[2] = {r.arm1, r.arm2};
+      const std::size_t wall[2] = {r.wall1, r.wall2};
+      const Vec3 force[2] = {tr.on_wall1 + passed_on, tr.on_wall2 + passed_on}, arm[2] = {r.arm1, r.arm2};
       for (int k = 0; k < 2; ++k) {
-        const auto& [w, f] = on[k];
-        double* const acc = local.data() + 4 * w;
-        acc[0] += f.x();
-        acc[1] += f.y();
-        acc[2] += f.z();
-        acc[3] += arm[k].cross(f).dot(s_.walls[w]->axis_direction());
+        double* const w = acc + 4 * wall[k];
+        w[0] += force[k].x();
+        w[1] += force[k].y();
+        w[2] += force[k].z();
+        w[3] += arm[k].cross(force[k]).dot(s_.walls[wall[k]]->axis_direction());
       }
     }
-#pragma omp critical
-    for (std::size_t e = 0; e < 4 * nwall; ++e) totals[e] += local[e];
   }
   for (std::size_t w = 0; w < nwall; ++w) {
-    const double* const t = totals.data() + 4 * w;
+    double t[4] = {};
+    for (std::size_t block = 0; block < blocks; ++block)
+      for (int e = 0; e < 4; ++e) t[e] += sums[(block * nwall + w) * 4 + e];
     wall_force_[w] += Vec3(t[0], t[1], t[2]);
     wall_torque_[w] += t[3];
     wall_torque_parts_[w].viscous += t[3];

@@ -111,7 +111,7 @@ Simulation::Simulation(Setup setup)
     if (ranks_.ranks() > 1)
       throw InputError(fmt::format("gap model: runs on one MPI rank (threads), this run has {} ranks", ranks_.ranks()));
     gap_records_.assign(static_cast<std::size_t>(threads_), {});
-    gap_wall_sums_.assign(4 * s_.walls.size(), 0.0);
+    gap_wall_sums_.assign(static_cast<std::size_t>(threads_) * 4 * s_.walls.size(), 0.0);
     for (auto* a : {&pair_viscous_x_, &pair_viscous_y_, &pair_viscous_z_}) a->assign(n, 0.0);
   }
   pair_sums_.assign(static_cast<std::size_t>(threads_) * n * pair_sum_width(!shift_x_.empty(), gap_enabled_), 0.0);

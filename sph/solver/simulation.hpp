@@ -173,7 +173,7 @@ class Simulation {
   bool gap_enabled_ = false;
   std::vector<std::vector<GapRecord>> gap_records_;  // per thread, of the last evaluation
   std::vector<double> pair_viscous_x_, pair_viscous_y_, pair_viscous_z_;  // [m/s2]; empty with the gap model off
-  std::vector<double> gap_wall_sums_;  // per wall: the gap tractions' force and torque
+  std::vector<double> gap_wall_sums_;  // per block of records and wall: the gap tractions' force and torque
 };
 
 }  // namespace tsesim::sph
