@@ -73,6 +73,68 @@ struct PairTerms {
   alignas(64) double s_j[3][kPairBatch];   // minus the shifting sum of j
 };
 
+// A batch's neighbour values in contiguous rows: the SIMD loops then load whole registers.
+struct NeighbourRows {
+  alignas(64) double x[kPairBatch], y[kPairBatch], z[kPairBatch], vx[kPairBatch], vy[kPairBatch], vz[kPairBatch],
+      rho[kPairBatch], p[kPairBatch], inv_rho[kPairBatch], pr[kPairBatch];
+};
+
+// The values of neighbours js[0, n) into `rows`, padded up to `padded` with the first neighbour; the densities only
+// for the density diffusion, the pressures only for a tension-control form. Always inlined, so that it is compiled
+// for the instruction set of the pair_terms_with() clone that calls it.
+template <bool Densities, bool Pressures>
+[[gnu::always_inline]] inline void gather_neighbours(const PairInputs& p, const int* js, int n, int padded,
+                                                     NeighbourRows& rows) {
+  for (int k = 0; k < padded; ++k) {
+    const int j = k < n ? js[k] : js[0];
+    rows.x[k] = p.x[j];
+    rows.y[k] = p.y[j];
+    rows.z[k] = p.z[j];
+    rows.vx[k] = p.vx[j];
+    rows.vy[k] = p.vy[j];
+    rows.vz[k] = p.vz[j];
+    rows.inv_rho[k] = p.inv_rho[j];
+    rows.pr[k] = p.pr[j];
+    if constexpr (Densities) rows.rho[k] = p.rho[j];
+    if constexpr (Pressures) rows.p[k] = p.p[j];
+  }
+}
+
+// A batch's separations x_i - x_j, kernel factors F = (1/r) dW/dr, and (W(r)/W(dx))^n of the artificial pressure.
+struct KernelRows {
+  alignas(64) double sx[kPairBatch], sy[kPairBatch], sz[kPairBatch], F[kPairBatch], fab[kPairBatch], fn[kPairBatch];
+};
+
+// The kernel rows of i against the gathered neighbours; a neighbour out of reach (or a filler) gets F = 0. Returns how
+// many are within the support. Always inlined, as gather_neighbours() is.
+template <class K>
+[[gnu::always_inline]] inline int kernel_rows(const PairConstants& c, const PairParticle& a, const NeighbourRows& rows,
+                                              int n, int padded, KernelRows& kr) {
+  int count = 0;
+#pragma omp simd reduction(+ : count)
+  for (int k = 0; k < padded; ++k) {
+    double dx = a.x - rows.x[k], dy = a.y - rows.y[k], dz = a.z - rows.z[k];
+    c.image.apply(dx, dy, dz);
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const bool in_reach = k < n && r2 < c.support2;
+    count += in_reach ? 1 : 0;
+    const double q = std::sqrt(r2) * c.inv_h;
+    double wq, fq;
+    K::wf(q, wq, fq);
+    kr.sx[k] = dx;
+    kr.sy[k] = dy;
+    kr.sz[k] = dz;
+    kr.F[k] = in_reach ? c.fscale * fq : 0.0;
+    kr.fab[k] = wq * c.inv_w_dx;
+    kr.fn[k] = kr.fab[k];
+  }
+  // (W(r)/W(dx))^n by n - 1 products, the exponent's loop outside the lanes.
+  for (int e = 1; e < c.ap_n; ++e)
+#pragma omp simd
+    for (int k = 0; k < padded; ++k) kr.fn[k] *= kr.fab[k];
+  return count;
+}
+
 // The terms of i with neighbours js[0, n), n <= kPairBatch, into `out`; returns how many are within the support.
 // The arguments are taken by value: the compiler then knows the stores into `out` leave them alone, and keeps them in
 // registers. Internal linkage (static), so that each file including this compiles its own copy with its own flags:
@@ -81,48 +143,15 @@ template <class K, bool Diffuse, bool Shift, bool Gap, PressureForm Form>
 TSESIM_PAIR_CLONES static int pair_terms_with(const PairConstants c, const PairParticle a, const PairInputs p,
                                               const int* js, int n, PairTerms& out) {
   // The batch is taken whole groups of kPairLanes at a time, the last one filled up with the first neighbour and
-  // masked, so that the SIMD loops have no scalar remainder. The neighbours' values are copied into contiguous rows
-  // first: the SIMD loops then load whole registers.
+  // masked, so that the SIMD loops have no scalar remainder.
   const int padded = (n + kPairLanes - 1) / kPairLanes * kPairLanes;
-  alignas(64) double x[kPairBatch], y[kPairBatch], z[kPairBatch], vx[kPairBatch], vy[kPairBatch], vz[kPairBatch],
-      rho[kPairBatch], pj_[kPairBatch], inv_rho[kPairBatch], pr[kPairBatch];
-  for (int k = 0; k < padded; ++k) {
-    const int j = k < n ? js[k] : js[0];
-    x[k] = p.x[j];
-    y[k] = p.y[j];
-    z[k] = p.z[j];
-    vx[k] = p.vx[j];
-    vy[k] = p.vy[j];
-    vz[k] = p.vz[j];
-    inv_rho[k] = p.inv_rho[j];
-    pr[k] = p.pr[j];
-    if constexpr (Diffuse) rho[k] = p.rho[j];
-    if constexpr (Form != PressureForm::sum) pj_[k] = p.p[j];
-  }
-  // The separations, the kernel factor F and W(r)/W(dx); a neighbour out of reach (or a filler) gets F = 0.
-  alignas(64) double sx[kPairBatch], sy[kPairBatch], sz[kPairBatch], Fk[kPairBatch], fab[kPairBatch], fn[kPairBatch];
-  int count = 0;
-#pragma omp simd reduction(+ : count)
-  for (int k = 0; k < padded; ++k) {
-    double dx = a.x - x[k], dy = a.y - y[k], dz = a.z - z[k];
-    c.image.apply(dx, dy, dz);
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    const bool in_reach = k < n && r2 < c.support2;
-    count += in_reach ? 1 : 0;
-    const double q = std::sqrt(r2) * c.inv_h;
-    double wq, fq;
-    K::wf(q, wq, fq);
-    sx[k] = dx;
-    sy[k] = dy;
-    sz[k] = dz;
-    Fk[k] = in_reach ? c.fscale * fq : 0.0;
-    fab[k] = wq * c.inv_w_dx;
-    fn[k] = fab[k];
-  }
-  // (W(r)/W(dx))^n by n - 1 products, the exponent's loop outside the lanes.
-  for (int e = 1; e < c.ap_n; ++e)
-#pragma omp simd
-    for (int k = 0; k < padded; ++k) fn[k] *= fab[k];
+  NeighbourRows rows;
+  gather_neighbours<Diffuse, Form != PressureForm::sum>(p, js, n, padded, rows);
+  const double *vx = rows.vx, *vy = rows.vy, *vz = rows.vz, *rho = rows.rho, *pj_ = rows.p, *inv_rho = rows.inv_rho,
+               *pr = rows.pr;
+  KernelRows kr;
+  const int count = kernel_rows<K>(c, a, rows, n, padded, kr);
+  const double *sx = kr.sx, *sy = kr.sy, *sz = kr.sz, *Fk = kr.F, *fn = kr.fn;
 #pragma omp simd
   for (int k = 0; k < padded; ++k) {
     const double dx = sx[k], dy = sy[k], dz = sz[k], F = Fk[k];

@@ -63,6 +63,15 @@ TimeStepLimits time_step_limits(const Fluid& f, const Numerics& n, const Vec3& b
 // step absurdly small (a body force of 1e300 m/s^2) would need far more, and is refused before the run starts.
 inline constexpr double kMaxRunSteps = 1e9;
 
+// The row of one particle's sums in the per-thread pair sums: drho, a, and with shifting the shift sum, padded to one
+// cache line so that the write to the pair's second particle touches one line. With the gap model the row also keeps
+// its pair viscous terms apart (three more from viscous_slot, padded).
+constexpr std::size_t pair_sum_width(bool shift, bool gap) { return shift ? (gap ? 12 : 8) : (gap ? 8 : 4); }
+constexpr std::size_t viscous_slot(bool shift) { return shift ? 7 : 4; }
+
+// The walls, tables, frames and constants the wall terms of one rate evaluation read (rates.cpp).
+struct WallContext;
+
 class Simulation {
  public:
   explicit Simulation(Setup setup);
@@ -131,8 +140,12 @@ class Simulation {
   void start_from_state();
   template <class K, bool Diffuse, bool Shift, bool Gap>
   void evaluate_rates_with();
+  WallContext wall_context() const;
   template <bool Shift, bool Gap>
   void add_up_pair_sums();
+  // The threads' wall sums of the last evaluation, added in thread order and over the ranks, into the walls' force
+  // and torque.
+  void collect_wall_sums();
   // The gap model's accelerations and wall tractions for the particles the last evaluation found in a gap.
   void apply_gap_model();
   void check_stability();
@@ -156,11 +169,7 @@ class Simulation {
   std::vector<TorqueParts> wall_torque_parts_;
   static constexpr int kWallSums = 6;  // force (3), torque, its viscous and background parts
   std::vector<double> wall_scratch_;   // per-thread wall sums
-  // Per-thread sums of each particle's terms, interleaved (drho, a, and with shifting the shift sum, padded to one
-  // cache line) so that the write to the pair's second particle touches one line; zero between evaluations.
-  // With the gap model each also keeps its pair viscous terms apart (three more, padded).
-  static constexpr std::size_t pair_sum_width(bool shift, bool gap) { return shift ? (gap ? 12 : 8) : (gap ? 8 : 4); }
-  static constexpr std::size_t viscous_slot(bool shift) { return shift ? 7 : 4; }
+  // Per-thread sums of each particle's terms (pair_sum_width); zero between evaluations.
   std::vector<double> pair_sums_;
   std::vector<double> pr_, inv_rho_;  // p/rho^2 and 1/rho of the current evaluation
   // How far beyond the kernel's reach each particle was from each wall [m] at the first evaluation after the list was
