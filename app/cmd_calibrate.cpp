@@ -51,16 +51,43 @@ class CalibrateCommand : public Command {
  public:
   void configure(CLI::App& sub) override {
     sub_ = &sub;
+    add_campaign_options(sub);
+    add_numerics_options(sub);
+    add_plan_options(sub);
+    add_run_length_options(sub);
+    add_library_options(sub);
+  }
+
+  int run(const Context& ctx) override {
+    ensure_mpi();
+    // Each rank runs whole element simulations of its own (calib/campaign.hpp).
+    if (mpi_size() > 1) set_solver_communicator(MPI_COMM_SELF);
+    apply_numerics();
+    apply_quick();
+    const CampaignRequest request = resolve_request();
+    const ElementPlans plans = plan_elements(request);
+    log_campaign(request, plans);
+    const auto results = run_element_points(request, plans);
+    const Fits fits = fit_elements(plans, results);
+    const LibraryContents library = assemble_library(request, plans, fits);
+    const bool written = write_outputs(ctx, request, plans, fits, library);
+    return campaign_status(fits, library, written);
+  }
+
+ private:
+  // Machine, elements and where the runs, the plots and the library go.
+  void add_campaign_options(CLI::App& sub) {
     sub.add_option("--machine", machine_, "Machine (configs/machines/<name>.json), e.g. nano16")
         ->required()
         ->check(check::PlainName);
-    sub.add_option("--elements", elements_, "Elements to calibrate, comma separated; <ID>-LH is derived from <ID> "
-                                            "by mirror symmetry (default: the machine's whole catalog); the --element-* settings of "
-                                            "other elements are ignored")
+    sub.add_option("--elements", elements_,
+                   "Elements to calibrate, comma separated; <ID>-LH is derived from <ID> by mirror symmetry (default: "
+                   "the machine's whole catalog); the --element-* settings of other elements are ignored")
         ->delimiter(',');
     sub.add_option("--cache", cache_,
                    "Folder the finished runs go to (default out/runs/<machine>; with --quick <run folder>/runs); the "
-                   "shipped runs, configs/library/runs/<machine>, are read beneath it and never written unless named here")
+                   "shipped runs, configs/library/runs/<machine>, are read beneath it and never written unless named "
+                   "here")
         ->check(check::OutputFolder);
     sub.add_option("--checkpoint-min", checkpoint_min_,
                    "A run writes a checkpoint every this many minutes of wall time into <cache>/partial/, and a "
@@ -73,6 +100,10 @@ class CalibrateCommand : public Command {
         ->check(check::OutputFolder);
     sub.add_option("--output", output_, "Library file (default <run folder>/library.json); an existing one is "
                                         "replaced only with --replace-library");
+  }
+
+  // The element runs' numerics and their per-element settings.
+  void add_numerics_options(CLI::App& sub) {
     sub.add_option("--element-dx-mm", element_dx_, "Spacing of one element, ID=MM (repeatable), e.g. C15-SG=0.10");
     options_.emplace(sub);
     add_element_run_options(*options_, sub, run_targets());
@@ -81,9 +112,13 @@ class CalibrateCommand : public Command {
                    "Background pressure of one element, ID=PA (repeatable), e.g. K60=5000");
     sub.add_option("--element-repulsion-r0-over-dx", element_r0_,
                    "Range of the wall repulsion / dx of one element, ID=R (repeatable), e.g. K60=0.125");
-    sub.add_option("--points", points_, "Operating points per element (at least 3 for a conveying "
-                                                      "element, 2 for a flow-neutral one)")
-                      ->check(check::InRange(2, 20));
+  }
+
+  // How many operating points an element's plan has, and how far they reach.
+  void add_plan_options(CLI::App& sub) {
+    sub.add_option("--points", points_,
+                   "Operating points per element (at least 3 for a conveying element, 2 for a flow-neutral one)")
+        ->check(check::InRange(2, 20));
     sub.add_option("--element-points", element_points_,
                    "Operating points of one element, ID=N (repeatable), e.g. K60=2");
     sub.add_option("--element-extra-points", element_extra_points_,
@@ -94,6 +129,10 @@ class CalibrateCommand : public Command {
     sub.add_option("--overshoot", overshoot_, "Farthest operating point as a multiple of the back-flow dp* (a "
                                               "conveying element's plan aims beyond back-flow)")
         ->check(check::InRange(1.01, 4.0));
+  }
+
+  // How long the characteristic and mixing runs last, and how they start.
+  void add_run_length_options(CLI::App& sub) {
     add_element_numerics_options(sub, cell_mm_, "a mixing run takes the full element", control_);
     sub.add_flag("--warm-start,!--no-warm-start", warm_.on,
                  "Start each characteristic run after an element's first from the final flow of its last run (not a "
@@ -111,6 +150,10 @@ class CalibrateCommand : public Command {
                    "run keeps --max-rev)");
     sub.add_option("--element-mixing-rev", element_mixing_rev_,
                    "Revolutions of one element's mixing run, ID=R (repeatable), e.g. C15=5");
+  }
+
+  // What is fitted and written: --quick, the cache alone, partial libraries, numerical errors, the mirror check.
+  void add_library_options(CLI::App& sub) {
     sub.add_flag("--quick", quick_, "Coarse and loose, for trying things: the library's numerics at dx 0.4 mm without "
                                     "the spin-up, tol 0.1, 0.5 rev, 3 points, 1 mixing rev; its runs are cached in its "
                                     "run folder, never in the shipped run cache");
@@ -130,126 +173,218 @@ class CalibrateCommand : public Command {
                                                   "compare it with its mirrored twin");
   }
 
-  int run(const Context& ctx) override {
-    ensure_mpi();
-    // Each rank runs whole element simulations of its own (calib/campaign.hpp).
-    if (mpi_size() > 1) set_solver_communicator(MPI_COMM_SELF);
-    apply_numerics();
-    apply_quick();
-    const fs::path root = config::config_root();
-    const auto catalog = calib::machine_catalog(root, machine_);
-    const auto sel = calib::select_elements(elements_.empty() ? catalog : elements_, catalog, check_mirror_);
-    const fs::path shipped_library = root / "library" / (machine_ + ".json");
-    const std::string tag = machine_ + (quick_ ? "-quick" : "");
-    const fs::path run_dir = run_dir_.empty() ? default_output_dir("calibrate", tag) : fs::path(run_dir_);
-    const fs::path output = output_.empty() ? run_dir / kLibraryFile : fs::path(output_);
-    const fs::path shipped_cache = root / "library" / "runs" / machine_;
-    const fs::path cache_dir = !cache_.empty() ? fs::path(cache_)
-                               : quick_        ? run_dir / "runs"
-                                               : fs::path("out") / "runs" / machine_;
-    // The shipped runs are read beneath the campaign's own cache (a quick campaign's numerics match none of them).
-    std::vector<fs::path> cache_below;
-    std::error_code same_ec;
-    if (!quick_ && !fs::equivalent(cache_dir, shipped_cache, same_ec)) cache_below.push_back(shipped_cache);
-    if (quick_ && fs::weakly_canonical(output) == fs::weakly_canonical(shipped_library))
-      throw InputError(fmt::format("--quick never writes the shipped library {}", shipped_library.string()));
-    if (quick_ && fs::weakly_canonical(cache_dir) == fs::weakly_canonical(shipped_cache))
-      throw InputError(fmt::format("--quick never writes into the shipped run cache {}", shipped_cache.string()));
-    calib::require_library_target(output, replace_library_, output_.empty() ? "-o" : "--output");
+  // Where the campaign reads and writes, the elements it calibrates and the convergence studies it attaches.
+  struct CampaignRequest {
+    fs::path root;                     // the config folder
+    std::vector<std::string> catalog;  // the machine's elements
+    calib::ElementSelection sel;
+    fs::path run_dir, output;  // the run folder and the library file
+    fs::path cache_dir, shipped_cache;
+    std::vector<fs::path> cache_below;  // the run caches read beneath cache_dir
     std::vector<calib::ConvergenceStudyFile> studies;
-    for (const auto& f : numerical_error_) studies.push_back(calib::read_convergence_study(f));
-    std::vector<std::string> own_runs;  // the library's elements fitted from their own runs, not mirrored
-    for (const auto& id : sel.library)
-      if (!sel.mirrored_from.count(id)) own_runs.push_back(id);
-    calib::check_studies(studies, machine_, own_runs);
+  };
 
-    // The simulated elements: geometry, config, run options, plan task.
+  // The --element-* options: ID -> value.
+  struct ElementOverrides {
+    std::map<std::string, double> dx_mm, r0_over_dx, pbg_Pa, points, extra_points, mixing_rev, spin_up_rev, max_rev;
+    std::vector<std::pair<const char*, const std::map<std::string, double>*>> by_option() const {
+      return {{"--element-dx-mm", &dx_mm},           {"--element-repulsion-r0-over-dx", &r0_over_dx},
+              {"--element-pbg-Pa", &pbg_Pa},         {"--element-points", &points},
+              {"--element-extra-points", &extra_points}, {"--element-mixing-rev", &mixing_rev},
+              {"--element-spin-up-rev", &spin_up_rev}, {"--element-max-rev", &max_rev}};
+    }
+  };
+
+  // The simulated elements, in the selection's order: each one's run setup, plan task and config.
+  struct ElementPlans {
     std::vector<calib::ElementRunSetup> setups;
     std::vector<calib::ElementTask> tasks;
     std::vector<json> configs;
-    const auto dx_of = per_element(element_dx_, "--element-dx-mm", "MM");
-    const auto r0_of = per_element(element_r0_, "--element-repulsion-r0-over-dx", "R");
-    const auto pbg_of = per_element(element_pbg_, "--element-pbg-Pa", "PA");
-    const auto points_of = per_element(element_points_, "--element-points", "N");
-    for (const auto& [id, n] : points_of)
+    json characteristic_runs = json::object();  // each element's spin-up and revolution limit, for run.json
+  };
+
+  // The spin-up and revolution limit of an element's characteristic runs.
+  struct CharacteristicRevolutions {
+    double spin_up = 0.0, limit = 0.0;
+  };
+
+  // The fitted elements by ID; a failed run or fit is a message, and the worst failure sets the exit code.
+  struct Fits {
+    std::map<std::string, calib::CalibratedElement> done;
+    std::vector<std::string> failures;
+    calib::Failure worst = calib::Failure::none;
+  };
+
+  // The library's elements in its order, the mirrored twins included, and the ones it lacks.
+  struct LibraryContents {
+    std::vector<calib::CalibratedElement> elements;
+    std::vector<std::string> missing;
+  };
+
+  CampaignRequest resolve_request() const {
+    CampaignRequest r;
+    r.root = config::config_root();
+    r.catalog = calib::machine_catalog(r.root, machine_);
+    r.sel = calib::select_elements(elements_.empty() ? r.catalog : elements_, r.catalog, check_mirror_);
+    const std::string tag = machine_ + (quick_ ? "-quick" : "");
+    r.run_dir = run_dir_.empty() ? default_output_dir("calibrate", tag) : fs::path(run_dir_);
+    r.output = output_.empty() ? r.run_dir / kLibraryFile : fs::path(output_);
+    r.shipped_cache = r.root / "library" / "runs" / machine_;
+    r.cache_dir = !cache_.empty() ? fs::path(cache_)
+                  : quick_        ? r.run_dir / "runs"
+                                  : fs::path("out") / "runs" / machine_;
+    // The shipped runs are read beneath the campaign's own cache (a quick campaign's numerics match none of them).
+    std::error_code same_ec;
+    if (!quick_ && !fs::equivalent(r.cache_dir, r.shipped_cache, same_ec)) r.cache_below.push_back(r.shipped_cache);
+    if (quick_) refuse_shipped_targets(r);
+    calib::require_library_target(r.output, replace_library_, output_.empty() ? "-o" : "--output");
+    r.studies = read_studies(r.sel);
+    return r;
+  }
+
+  // A quick library is no calibrated one, and its runs are not the shipped numerics'.
+  void refuse_shipped_targets(const CampaignRequest& r) const {
+    const fs::path shipped_library = r.root / "library" / (machine_ + ".json");
+    if (fs::weakly_canonical(r.output) == fs::weakly_canonical(shipped_library))
+      throw InputError(fmt::format("--quick never writes the shipped library {}", shipped_library.string()));
+    if (fs::weakly_canonical(r.cache_dir) == fs::weakly_canonical(r.shipped_cache))
+      throw InputError(fmt::format("--quick never writes into the shipped run cache {}", r.shipped_cache.string()));
+  }
+
+  // The --numerical-error studies, checked against the library's elements fitted from their own runs.
+  std::vector<calib::ConvergenceStudyFile> read_studies(const calib::ElementSelection& sel) const {
+    std::vector<calib::ConvergenceStudyFile> studies;
+    for (const auto& f : numerical_error_) studies.push_back(calib::read_convergence_study(f));
+    std::vector<std::string> own_runs;  // not mirrored
+    for (const auto& id : sel.library)
+      if (!sel.mirrored_from.count(id)) own_runs.push_back(id);
+    calib::check_studies(studies, machine_, own_runs);
+    return studies;
+  }
+
+  ElementOverrides parse_element_overrides() const {
+    ElementOverrides o;
+    o.dx_mm = per_element(element_dx_, "--element-dx-mm", "MM");
+    o.r0_over_dx = per_element(element_r0_, "--element-repulsion-r0-over-dx", "R");
+    o.pbg_Pa = per_element(element_pbg_, "--element-pbg-Pa", "PA");
+    o.points = per_element(element_points_, "--element-points", "N");
+    for (const auto& [id, n] : o.points)
       if (n != std::floor(n) || n < 2 || n > 20)
-        throw InputError(fmt::format("--element-points {}={:g}: expected a whole number of points from 2 to 20", id, n));
-    const auto extra_of = per_element(element_extra_points_, "--element-extra-points", "N", true);
-    for (const auto& [id, n] : extra_of)
+        throw InputError(
+            fmt::format("--element-points {}={:g}: expected a whole number of points from 2 to 20", id, n));
+    o.extra_points = per_element(element_extra_points_, "--element-extra-points", "N", true);
+    for (const auto& [id, n] : o.extra_points)
       if (n != std::floor(n) || n > 10)
         throw InputError(fmt::format("--element-extra-points {}={:g}: expected a whole number from 0 to 10", id, n));
-    const auto mixing_rev_of = per_element(element_mixing_rev_, "--element-mixing-rev", "R");
-    const auto spin_up_of = per_element(element_spin_up_rev_, "--element-spin-up-rev", "REV", true);
-    const auto max_rev_of = per_element(element_max_rev_, "--element-max-rev", "REV");
-    json element_runs = json::object();  // each element's characteristic runs' spin-up and limit, for run.json
-    const auto optional_of = [](const std::map<std::string, double>& of, const std::string& id) {
-      return of.count(id) ? std::optional<double>(of.at(id)) : std::nullopt;
-    };
-    for (const auto& id : sel.simulate) {
-      const std::string ref = machine_ + "/" + id;
-      auto g = geometry::ElementGeometry::load(ref);
-      sph::ElementRunOptions o;
-      o.sound_speed = sound_speed_;
-      o.viscosity = viscosity_;
-      o.repulsion_r0_over_dx = r0_of.count(id) ? r0_of.at(id) : repulsion_r0_;
-      o.background_pressure = pbg_of.count(id) ? pbg_of.at(id) : pbg_;
-      o.max_density_deviation = max_density_deviation_;
-      o.hold_free_volume = hold_free_volume_;
-      o.density_diffusion_delta = diffusion_;
-      o.shifting_over_tip_speed = shifting_;
-      o.tensile_instability_control = tensile_control_;
-      o.gap = gap_;
-      o.dx = (dx_of.count(id) ? dx_of.at(id) : dx_mm_) * 1e-3;
-      o.dt_factor = dt_factor_;
-      o.cell_length = cell_mm_ * 1e-3;
-      const auto& e = g.element();
-      const bool neutral = calib::is_flow_neutral(
-          e.type == geometry::ElementType::conveying ? calib::ElementKind::conveying : calib::ElementKind::kneading,
-          e.stagger * 180.0 / std::numbers::pi, g.machine().flights);
-      tasks.push_back({id, neutral, calib::estimated_conductance(g),
-                       o.density * g.machine().barrel_bore / (o.viscosity * o.speed_rps), mixing_,
-                       points_of.count(id) ? static_cast<int>(points_of.at(id)) : 0,
-                       extra_of.count(id) ? static_cast<int>(extra_of.at(id)) : -1, !cached_only_});
-      configs.push_back(read_json(config::resolve(ref, "elements")));
-      const double spin_up = spin_up_of.count(id)  ? spin_up_of.at(id)
-                             : spin_up_by_type_     ? *preset_.spin_up(e.type)
-                                                    : control_.spin_up_revolutions;
-      const double limit = max_rev_of.count(id) ? max_rev_of.at(id) : characteristic_limit(spin_up);
-      if (spin_up > 0.0 && spin_up >= limit)
-        throw InputError(fmt::format("{}: a spin-up of {:g} rev (--spin-up-rev, --element-spin-up-rev) is not below "
-                                     "its revolution limit of {:g} (--max-rev, --element-max-rev): its runs would end "
-                                     "before averaging anything",
-                                     id, spin_up, limit));
-      element_runs[id] = {{"spin_up_rev", spin_up}, {"max_rev", limit}};
-      setups.push_back({ref, std::move(g), o, optional_of(mixing_rev_of, id), spin_up, limit});
-    }
-    for (const auto& [option, of] : {std::pair{"--element-dx-mm", &dx_of}, {"--element-repulsion-r0-over-dx", &r0_of},
-                                     {"--element-pbg-Pa", &pbg_of}, {"--element-points", &points_of},
-                                     {"--element-extra-points", &extra_of}, {"--element-mixing-rev", &mixing_rev_of},
-                                     {"--element-spin-up-rev", &spin_up_of}, {"--element-max-rev", &max_rev_of}})
+    o.mixing_rev = per_element(element_mixing_rev_, "--element-mixing-rev", "R");
+    o.spin_up_rev = per_element(element_spin_up_rev_, "--element-spin-up-rev", "REV", true);
+    o.max_rev = per_element(element_max_rev_, "--element-max-rev", "REV");
+    return o;
+  }
+
+  ElementPlans plan_elements(const CampaignRequest& request) const {
+    const ElementOverrides overrides = parse_element_overrides();
+    ElementPlans plans;
+    for (const auto& id : request.sel.simulate) add_element_plan(id, overrides, plans);
+    check_idle_overrides(request, overrides);
+    return plans;
+  }
+
+  void add_element_plan(const std::string& id, const ElementOverrides& overrides, ElementPlans& plans) const {
+    const std::string ref = machine_ + "/" + id;
+    auto g = geometry::ElementGeometry::load(ref);
+    const sph::ElementRunOptions o = element_run_options(id, overrides);
+    plans.tasks.push_back(element_task(id, g, o, overrides));
+    plans.configs.push_back(read_json(config::resolve(ref, "elements")));
+    const CharacteristicRevolutions rev = characteristic_revolutions(id, g.element().type, overrides);
+    plans.characteristic_runs[id] = {{"spin_up_rev", rev.spin_up}, {"max_rev", rev.limit}};
+    plans.setups.push_back({ref, std::move(g), o, optional_at(overrides.mixing_rev, id), rev.spin_up, rev.limit});
+  }
+
+  sph::ElementRunOptions element_run_options(const std::string& id, const ElementOverrides& overrides) const {
+    sph::ElementRunOptions o;
+    o.sound_speed = sound_speed_;
+    o.viscosity = viscosity_;
+    o.repulsion_r0_over_dx = value_at(overrides.r0_over_dx, id, repulsion_r0_);
+    o.background_pressure = value_at(overrides.pbg_Pa, id, pbg_);
+    o.max_density_deviation = max_density_deviation_;
+    o.hold_free_volume = hold_free_volume_;
+    o.density_diffusion_delta = diffusion_;
+    o.shifting_over_tip_speed = shifting_;
+    o.tensile_instability_control = tensile_control_;
+    o.gap = gap_;
+    o.dx = value_at(overrides.dx_mm, id, dx_mm_) * 1e-3;
+    o.dt_factor = dt_factor_;
+    o.cell_length = cell_mm_ * 1e-3;
+    return o;
+  }
+
+  calib::ElementTask element_task(const std::string& id, const geometry::ElementGeometry& g,
+                                  const sph::ElementRunOptions& o, const ElementOverrides& overrides) const {
+    const auto& e = g.element();
+    const bool neutral = calib::is_flow_neutral(
+        e.type == geometry::ElementType::conveying ? calib::ElementKind::conveying : calib::ElementKind::kneading,
+        e.stagger * 180.0 / std::numbers::pi, g.machine().flights);
+    const double dp_star_per_fz = o.density * g.machine().barrel_bore / (o.viscosity * o.speed_rps);
+    return {id,
+            neutral,
+            calib::estimated_conductance(g),
+            dp_star_per_fz,
+            mixing_,
+            static_cast<int>(value_at(overrides.points, id, 0)),
+            static_cast<int>(value_at(overrides.extra_points, id, -1)),
+            !cached_only_};
+  }
+
+  CharacteristicRevolutions characteristic_revolutions(const std::string& id, geometry::ElementType type,
+                                                       const ElementOverrides& overrides) const {
+    const double spin_up = overrides.spin_up_rev.count(id) ? overrides.spin_up_rev.at(id)
+                           : spin_up_by_type_              ? *preset_.spin_up(type)
+                                                           : control_.spin_up_revolutions;
+    const double limit = value_at(overrides.max_rev, id, characteristic_limit(spin_up));
+    if (spin_up > 0.0 && spin_up >= limit)
+      throw InputError(fmt::format("{}: a spin-up of {:g} rev (--spin-up-rev, --element-spin-up-rev) is not below "
+                                   "its revolution limit of {:g} (--max-rev, --element-max-rev): its runs would end "
+                                   "before averaging anything",
+                                   id, spin_up, limit));
+    return {spin_up, limit};
+  }
+
+  // The library's command with --elements narrowed to a few reruns them: the other elements' settings are then
+  // idle, but a name the machine lacks is a typo.
+  void check_idle_overrides(const CampaignRequest& request, const ElementOverrides& overrides) const {
+    const auto& simulated = request.sel.simulate;
+    for (const auto& [option, of] : overrides.by_option())
       for (const auto& [id, unused] : *of) {
-        // The library's command with --elements narrowed to a few reruns them: the other elements' settings are
-        // then idle, but a name the machine lacks is a typo.
-        if (std::find(sel.simulate.begin(), sel.simulate.end(), id) != sel.simulate.end()) continue;
-        if (std::find(catalog.begin(), catalog.end(), id) == catalog.end())
+        if (std::find(simulated.begin(), simulated.end(), id) != simulated.end()) continue;
+        if (std::find(request.catalog.begin(), request.catalog.end(), id) == request.catalog.end())
           throw InputError(fmt::format("{} {}: {} has no such element (its catalog: {})", option, id, machine_,
-                                       fmt::join(catalog, ", ")));
+                                       fmt::join(request.catalog, ", ")));
         if (is_output_rank()) spdlog::info("{} {}: ignored, the element is not simulated in this campaign", option, id);
       }
+  }
 
-    // Bauer 2016 §2.3: the characteristics are those of creeping flow, which holds for Re_E <= 10.
-    if (!setups.empty() && is_output_rank()) {
-      const auto& o = setups.front().options;
-      const double D = setups.front().geometry.machine().barrel_bore;
-      const double re = o.speed_rps * D * D * o.density / o.viscosity;
-      if (re > 10.0)
-        spdlog::warn("Re_E = n D^2 rho/eta = {:.3g} > 10 on {}: the runs are not creeping flow (Bauer 2016 §2.3); raise "
-                     "--viscosity-Pa-s to {:.3g} or more", re, machine_, o.speed_rps * D * D * o.density / 10.0);
-    }
-    if (is_output_rank())
-      spdlog::info("calibrating {} ({} simulated: {}) on {} rank(s); cache {}{}", fmt::join(sel.library, ", "),
-                   sel.simulate.size(), fmt::join(sel.simulate, ", "), mpi_size(), cache_dir.string(),
-                   cache_below.empty() ? "" : fmt::format(" over the shipped runs {}", shipped_cache.string()));
+  void log_campaign(const CampaignRequest& request, const ElementPlans& plans) const {
+    if (!is_output_rank()) return;
+    if (!plans.setups.empty()) warn_unless_creeping(plans.setups.front());
+    const std::string below =
+        request.cache_below.empty() ? "" : fmt::format(" over the shipped runs {}", request.shipped_cache.string());
+    spdlog::info("calibrating {} ({} simulated: {}) on {} rank(s); cache {}{}", fmt::join(request.sel.library, ", "),
+                 request.sel.simulate.size(), fmt::join(request.sel.simulate, ", "), mpi_size(),
+                 request.cache_dir.string(), below);
+  }
+
+  // Bauer 2016 §2.3: the characteristics are those of creeping flow, which holds for Re_E <= 10.
+  void warn_unless_creeping(const calib::ElementRunSetup& setup) const {
+    const auto& o = setup.options;
+    const double D = setup.geometry.machine().barrel_bore;
+    const double re = o.speed_rps * D * D * o.density / o.viscosity;
+    if (re > 10.0)
+      spdlog::warn("Re_E = n D^2 rho/eta = {:.3g} > 10 on {}: the runs are not creeping flow (Bauer 2016 §2.3); raise "
+                   "--viscosity-Pa-s to {:.3g} or more", re, machine_, o.speed_rps * D * D * o.density / 10.0);
+  }
+
+  sph::ElementRunControl campaign_control() const {
     sph::ElementRunControl control = control_;
     control.tolerance.relative = tol_;
     control.tolerance.absolute = tol_abs_vstar_;
@@ -257,105 +392,175 @@ class CalibrateCommand : public Command {
     control.mixing_revolutions = mixing_rev_;
     control.tracer_start_revolutions = tracer_start_rev_;
     control.box_m = box_mm_ * 1e-3;
-    // One campaign per cache and run folder, the inputs checked: a second one is refused at once, before any run.
-    hold_folder_lock(run_dir, "output folder");
-    if (!cached_only_) hold_folder_lock(cache_dir, "run cache");
-    if (is_output_rank()) remove_stray_temporaries(cache_dir);
-    calib::ElementPointRunner runner(setups, control,
-                                     {checkpoint_min_ > 0 ? cache_dir / "partial" : fs::path(), 60.0 * checkpoint_min_}, warm_);
-    calib::RankLayout ranks{mpi_rank(), mpi_size(), allgather_strings};
+    return control;
+  }
+
+  calib::PlanRule plan_rule() const {
     calib::PlanRule rule;
     rule.points = points_;
     rule.overshoot = overshoot_;
     rule.extra_points = extra_points_;
-    const auto results = calib::run_campaign(tasks, rule, calib::RunCache(cache_dir, cache_below), runner.runner(), ranks);
+    return rule;
+  }
 
-    // Fits of the simulated elements, then the library's list with the mirrored twins.
-    std::map<std::string, calib::CalibratedElement> done;
-    std::vector<std::string> failures;
-    calib::Failure worst = calib::Failure::none;
-    for (std::size_t i = 0; i < tasks.size(); ++i) {
+  std::vector<calib::ElementCampaign> run_element_points(const CampaignRequest& request,
+                                                         const ElementPlans& plans) const {
+    const sph::ElementRunControl control = campaign_control();
+    // One campaign per cache and run folder, the inputs checked: a second one is refused at once, before any run.
+    hold_folder_lock(request.run_dir, "output folder");
+    if (!cached_only_) hold_folder_lock(request.cache_dir, "run cache");
+    if (is_output_rank()) remove_stray_temporaries(request.cache_dir);
+    const calib::PointCheckpoints checkpoints{checkpoint_min_ > 0 ? request.cache_dir / "partial" : fs::path(),
+                                              60.0 * checkpoint_min_};
+    calib::ElementPointRunner runner(plans.setups, control, checkpoints, warm_);
+    const calib::RankLayout ranks{mpi_rank(), mpi_size(), allgather_strings};
+    return calib::run_campaign(plans.tasks, plan_rule(), calib::RunCache(request.cache_dir, request.cache_below),
+                               runner.runner(), ranks);
+  }
+
+  static Fits fit_elements(const ElementPlans& plans, const std::vector<calib::ElementCampaign>& results) {
+    Fits fits;
+    for (std::size_t i = 0; i < plans.tasks.size(); ++i) {
+      const auto& task = plans.tasks[i];
       if (!results[i].ok()) {
-        failures.push_back(results[i].message);
-        worst = worse(worst, results[i].failure);
+        fits.failures.push_back(results[i].message);
+        fits.worst = worse(fits.worst, results[i].failure);
         continue;
       }
       try {
-        done.emplace(tasks[i].name, calib::calibrate_element(tasks[i].name, setups[i].geometry, configs[i], results[i],
-                                                             tasks[i].neutral, results[i].points.front().inputs));
+        fits.done.emplace(task.name, calib::calibrate_element(task.name, plans.setups[i].geometry, plans.configs[i],
+                                                              results[i], task.neutral,
+                                                              results[i].points.front().inputs));
       } catch (const std::exception& e) {  // e.g. points that do not fix a line
-        failures.push_back(fmt::format("{}: the fit failed: {}", tasks[i].name, e.what()));
-        worst = worse(worst, calib::Failure::internal);
+        fits.failures.push_back(fmt::format("{}: the fit failed: {}", task.name, e.what()));
+        fits.worst = worse(fits.worst, calib::Failure::internal);
       }
     }
-    std::vector<calib::CalibratedElement> library;
-    std::vector<std::string> missing;
-    for (const auto& id : sel.library) {
-      const auto twin = sel.mirrored_from.find(id);
-      if (twin == sel.mirrored_from.end()) {
-        if (done.count(id)) library.push_back(done.at(id)); else missing.push_back(id);
-        continue;
-      }
-      if (!done.count(twin->second)) {
-        missing.push_back(id);
-        continue;
-      }
-      auto lh = calib::mirrored_element(done.at(twin->second), id, left_config(root, id, configs, sel, twin->second));
-      if (done.count(id)) {  // simulated too (--check-mirror)
-        lh.provenance["mirror_check"] = calib::mirror_check(done.at(id), lh);
-        if (is_output_rank())
-          spdlog::info("mirror check {} (simulated) against {} mirrored: {}", id, twin->second,
-                       lh.provenance["mirror_check"].dump());
-      }
-      library.push_back(std::move(lh));
-    }
+    return fits;
+  }
 
-    std::vector<calib::CalibratedElement> plotted;
-    for (const auto& [id, e] : done) plotted.push_back(e);
-    RunFolder folder(run_dir, "calibrate", ctx.command_line);
-    calib::write_calibration_plots(folder, plotted);
-    const bool write = !library.empty() && (missing.empty() || partial_);
-    json lib;
-    if (write) {
-      json prov{{"command_line", ctx.command_line}, {"tsesim_version", kVersion},  {"git_revision", kGitRevision},
-                {"date_utc", utc_now_iso()},        {"cache", calib::path_from_library(cache_dir, output)},
-                {"cache_read_only", cache_read_only(cache_below, output)}, {"mpi_ranks", mpi_size()},
-                {"quick", quick_}};
-      if (!missing.empty()) prov["missing"] = missing;
-      if (quick_) prov["note"] = "QUICK calibration (coarse, loose): for trying things, not a calibrated library";
-      lib = calib::library_json(setups.front().geometry.machine(), library, prov);
-      if (!studies.empty()) calib::attach_numerical_errors(lib, studies, output);
-      if (is_output_rank()) {
-        if (replace_library_) calib::back_up_library(output);
-        calib::write_library(output, lib);
-        if (fs::weakly_canonical(output) == fs::weakly_canonical(folder.path(kLibraryFile))) folder.record(kLibraryFile);
-        std::fputs(calib::library_table(lib).c_str(), stdout);
-        spdlog::info("wrote {}{}", output.string(),
-                     missing.empty() ? "" : fmt::format(" WITHOUT {} (--partial)", fmt::join(missing, ", ")));
-      }
+  LibraryContents assemble_library(const CampaignRequest& request, const ElementPlans& plans, const Fits& fits) const {
+    LibraryContents library;
+    for (const auto& id : request.sel.library) {
+      const auto twin = request.sel.mirrored_from.find(id);
+      const bool mirrored = twin != request.sel.mirrored_from.end();
+      if (!fits.done.count(mirrored ? twin->second : id))
+        library.missing.push_back(id);
+      else if (mirrored)
+        library.elements.push_back(mirrored_twin(request, plans, fits, id, twin->second));
+      else
+        library.elements.push_back(fits.done.at(id));
     }
-    folder.finish({{"machine", machine_}, {"elements", sel.library}, {"simulated", sel.simulate},
-                   {"cache", cache_dir.string()}, {"output", output.string()}, {"dx_mm", dx_mm_},
-                   {"sound_speed_m_s", sound_speed_}, {"viscosity_Pa_s", viscosity_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_}, {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_}, {"density_diffusion_delta", diffusion_}, {"shifting_over_tip_speed", shifting_}, {"tensile_instability_control", tensile_control_}, {"gap_model", gap_.enabled ? sph::gap_model_json(gap_) : nlohmann::json(false)}, {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_}, {"numerics", numerics_}, {"spin_up_rev", control_.spin_up_revolutions}, {"characteristic_runs", element_runs}, {"points", points_}, {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
-                   {"overshoot", overshoot_}, {"extra_points", extra_points_}, {"mixing", mixing_}, {"mixing_rev", mixing_rev_}, {"element_mixing_rev", element_mixing_rev_}, {"element_spin_up_rev", element_spin_up_rev_}, {"element_max_rev", element_max_rev_},
-                   {"tracer_start_rev", tracer_start_rev_}, {"box_mm", box_mm_}, {"quick", quick_},
-                   {"dt_factor", dt_factor_}, {"cell_length_mm", cell_mm_},
-                   {"min_tau", control_.min_relaxation_times}, {"window_tau", control_.window_relaxation_times},
-                   {"warm_start", warm_.on}, {"warm_min_tau", warm_.min_relaxation_times}},
-                  {{"library_written", write}, {"missing", missing}, {"failures", failures}});
-    if (failures.empty() && missing.empty()) return 0;
+    return library;
+  }
+
+  // Left-handed `id` mirrored from the fit of `twin`, and compared with its own fit where it was simulated too
+  // (--check-mirror).
+  calib::CalibratedElement mirrored_twin(const CampaignRequest& request, const ElementPlans& plans, const Fits& fits,
+                                         const std::string& id, const std::string& twin) const {
+    auto lh = calib::mirrored_element(fits.done.at(twin), id, left_config(request, plans, id, twin));
+    if (fits.done.count(id)) {
+      lh.provenance["mirror_check"] = calib::mirror_check(fits.done.at(id), lh);
+      if (is_output_rank())
+        spdlog::info("mirror check {} (simulated) against {} mirrored: {}", id, twin,
+                     lh.provenance["mirror_check"].dump());
+    }
+    return lh;
+  }
+
+  // The plots of the fitted elements, the library where it is to be written, and run.json; whether it was written.
+  bool write_outputs(const Context& ctx, const CampaignRequest& request, const ElementPlans& plans, const Fits& fits,
+                     const LibraryContents& library) const {
+    std::vector<calib::CalibratedElement> plotted;
+    for (const auto& [id, e] : fits.done) plotted.push_back(e);
+    RunFolder folder(request.run_dir, "calibrate", ctx.command_line);
+    calib::write_calibration_plots(folder, plotted);
+    const bool write = !library.elements.empty() && (library.missing.empty() || partial_);
+    if (write) write_library_file(ctx, request, plans, library, folder);
+    folder.finish(run_inputs(request, plans),
+                  {{"library_written", write}, {"missing", library.missing}, {"failures", fits.failures}});
+    return write;
+  }
+
+  // The library, with the numerical errors of the studies, written (and its table printed) by the output rank.
+  void write_library_file(const Context& ctx, const CampaignRequest& request, const ElementPlans& plans,
+                          const LibraryContents& library, RunFolder& folder) const {
+    json lib = calib::library_json(plans.setups.front().geometry.machine(), library.elements,
+                                   library_provenance(ctx, request, library.missing));
+    if (!request.studies.empty()) calib::attach_numerical_errors(lib, request.studies, request.output);
+    if (!is_output_rank()) return;
+    if (replace_library_) calib::back_up_library(request.output);
+    calib::write_library(request.output, lib);
+    if (fs::weakly_canonical(request.output) == fs::weakly_canonical(folder.path(kLibraryFile)))
+      folder.record(kLibraryFile);
+    std::fputs(calib::library_table(lib).c_str(), stdout);
+    spdlog::info("wrote {}{}", request.output.string(),
+                 library.missing.empty() ? ""
+                                         : fmt::format(" WITHOUT {} (--partial)", fmt::join(library.missing, ", ")));
+  }
+
+  json library_provenance(const Context& ctx, const CampaignRequest& request,
+                          const std::vector<std::string>& missing) const {
+    json prov{{"command_line", ctx.command_line},
+              {"tsesim_version", kVersion},
+              {"git_revision", kGitRevision},
+              {"date_utc", utc_now_iso()},
+              {"cache", calib::path_from_library(request.cache_dir, request.output)},
+              {"cache_read_only", cache_read_only(request.cache_below, request.output)},
+              {"mpi_ranks", mpi_size()},
+              {"quick", quick_}};
+    if (!missing.empty()) prov["missing"] = missing;
+    if (quick_) prov["note"] = "QUICK calibration (coarse, loose): for trying things, not a calibrated library";
+    return prov;
+  }
+
+  // The resolved inputs of run.json.
+  json run_inputs(const CampaignRequest& request, const ElementPlans& plans) const {
+    return {{"machine", machine_}, {"elements", request.sel.library}, {"simulated", request.sel.simulate},
+            {"cache", request.cache_dir.string()}, {"output", request.output.string()}, {"quick", quick_},
+            {"numerics", numerics_}, {"dx_mm", dx_mm_}, {"sound_speed_m_s", sound_speed_},
+            {"viscosity_Pa_s", viscosity_}, {"repulsion_r0_over_dx", repulsion_r0_}, {"pbg_Pa", pbg_},
+            {"max_density_deviation", max_density_deviation_}, {"hold_free_volume", hold_free_volume_},
+            {"density_diffusion_delta", diffusion_}, {"shifting_over_tip_speed", shifting_},
+            {"tensile_instability_control", tensile_control_},
+            {"gap_model", gap_.enabled ? sph::gap_model_json(gap_) : nlohmann::json(false)},
+            {"dt_factor", dt_factor_}, {"cell_length_mm", cell_mm_},
+            {"tol", tol_}, {"tol_abs_vstar", tol_abs_vstar_}, {"max_rev", max_rev_},
+            {"spin_up_rev", control_.spin_up_revolutions}, {"characteristic_runs", plans.characteristic_runs},
+            {"min_tau", control_.min_relaxation_times}, {"window_tau", control_.window_relaxation_times},
+            {"warm_start", warm_.on}, {"warm_min_tau", warm_.min_relaxation_times},
+            {"points", points_}, {"overshoot", overshoot_}, {"extra_points", extra_points_},
+            {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
+            {"mixing", mixing_}, {"mixing_rev", mixing_rev_}, {"element_mixing_rev", element_mixing_rev_},
+            {"element_spin_up_rev", element_spin_up_rev_}, {"element_max_rev", element_max_rev_},
+            {"tracer_start_rev", tracer_start_rev_}, {"box_mm", box_mm_}};
+  }
+
+  // 0 when every element is in the library; else the failures and what became of the library, thrown as the worst
+  // failure's error (the other ranks return its exit code).
+  static int campaign_status(const Fits& fits, const LibraryContents& library, bool written) {
+    if (fits.failures.empty() && library.missing.empty()) return 0;
+    const auto& missing = library.missing;
     const std::string what =
-        fmt::format("{}\n{}", fmt::join(failures, "\n"),
-                    write ? fmt::format("library written without {} (--partial)", fmt::join(missing, ", "))
-                          : fmt::format("library not written: {} not calibrated{}", fmt::join(missing, ", "),
-                                        library.empty() ? "" : " (--partial writes the rest)"));
-    if (!is_output_rank()) return exit_code(worst);
-    if (worst == calib::Failure::unstable) throw UnstableRunError(what);
-    if (worst == calib::Failure::input) throw InputError(what);
+        fmt::format("{}\n{}", fmt::join(fits.failures, "\n"),
+                    written ? fmt::format("library written without {} (--partial)", fmt::join(missing, ", "))
+                            : fmt::format("library not written: {} not calibrated{}", fmt::join(missing, ", "),
+                                          library.elements.empty() ? "" : " (--partial writes the rest)"));
+    if (!is_output_rank()) return exit_code(fits.worst);
+    if (fits.worst == calib::Failure::unstable) throw UnstableRunError(what);
+    if (fits.worst == calib::Failure::input) throw InputError(what);
     throw std::runtime_error(what);
   }
 
- private:
+  static double value_at(const std::map<std::string, double>& of, const std::string& id, double otherwise) {
+    const auto it = of.find(id);
+    return it == of.end() ? otherwise : it->second;
+  }
+  static std::optional<double> optional_at(const std::map<std::string, double>& of, const std::string& id) {
+    const auto it = of.find(id);
+    return it == of.end() ? std::nullopt : std::optional<double>(it->second);
+  }
+
   // Unstable beats bad input beats internal: the exit code says the most specific thing.
   static int severity(calib::Failure f) {
     return f == calib::Failure::unstable ? 3 : f == calib::Failure::input ? 2 : f == calib::Failure::internal ? 1 : 0;
@@ -366,9 +571,9 @@ class CalibrateCommand : public Command {
   }
 
   // The preset's numerics (--numerics, configs/numerics) for the options not given; its spin-up goes by element
-  // type, unless --quick, which waits for no drift. The library's warm starts come with them: a spun-up element's later points start
-  // from its spun-up flow instead of spinning up again, and without the spin-up they still save a third of the
-  // revolutions on C15 (docs/validation.md "Benchmarks").
+  // type, unless --quick, which waits for no drift. The library's warm starts come with them: a spun-up element's
+  // later points start from its spun-up flow instead of spinning up again, and without the spin-up they still save a
+  // third of the revolutions on C15 (docs/validation.md "Benchmarks").
   bool unset(const char* option) const { return sub_->get_option(option)->count() == 0; }
   void apply_numerics() {
     preset_ = sph::load_numerics_preset(numerics_);
@@ -387,8 +592,8 @@ class CalibrateCommand : public Command {
   }
 
   // --quick is the library's numerics at its dx = 0.4 mm, loose and short and without the spin-up: the cheapest
-  // spacing that every NANO16 element has run with. docs/validation.md "Benchmarks" gives what it costs against the library's
-  // runs and a finer dx.
+  // spacing that every NANO16 element has run with. docs/validation.md "Benchmarks" gives what it costs against the
+  // library's runs and a finer dx.
   void apply_quick() {
     if (!quick_) return;
     if (unset("--dx-mm")) dx_mm_ = 0.4;
@@ -407,19 +612,20 @@ class CalibrateCommand : public Command {
       const auto eq = s.find('=');
       double v = 0.0;
       if (eq == std::string::npos || eq == 0 || !CLI::detail::lexical_cast(s.substr(eq + 1), v) || !range.contains(v))
-        throw InputError(fmt::format("{} \"{}\": expected ID={} with {} {}", option, s, value, value, range.describe()));
+        throw InputError(
+            fmt::format("{} \"{}\": expected ID={} with {} {}", option, s, value, value, range.describe()));
       m[s.substr(0, eq)] = v;
     }
     return m;
   }
 
   // The geometry of a left-handed twin: its own config when it has one, else the twin's with the hand turned.
-  json left_config(const fs::path& root, const std::string& id, const std::vector<json>& configs,
-                   const calib::ElementSelection& sel, const std::string& twin) const {
-    const fs::path own = root / "elements" / machine_ / (id + ".json");
+  json left_config(const CampaignRequest& request, const ElementPlans& plans, const std::string& id,
+                   const std::string& twin) const {
+    const fs::path own = request.root / "elements" / machine_ / (id + ".json");
     if (fs::is_regular_file(own)) return read_json(own);
-    const auto i = std::find(sel.simulate.begin(), sel.simulate.end(), twin) - sel.simulate.begin();
-    json c = configs[i];
+    const auto& simulated = request.sel.simulate;
+    json c = plans.configs[std::find(simulated.begin(), simulated.end(), twin) - simulated.begin()];
     c["name"] = id;
     c["hand"] = c.value("hand", "right") == "right" ? "left" : "right";
     c["note"] = fmt::format("the mirror image of {} (no config of its own)", twin);
@@ -463,5 +669,6 @@ class CalibrateCommand : public Command {
 };
 
 }  // namespace
-TSESIM_REGISTER_COMMAND(CalibrateCommand, "calibrate", 50, "SPH calibration campaign of a machine's elements -> element library");
+TSESIM_REGISTER_COMMAND(CalibrateCommand, "calibrate", 50,
+                        "SPH calibration campaign of a machine's elements -> element library");
 }  // namespace tsesim::app
