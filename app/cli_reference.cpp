@@ -38,8 +38,8 @@ std::string options_table(const CLI::App& app) {
     const std::string def = o->get_required()                        ? "required"
                             : type == "flag" && o->get_default_str().empty() ? "off"
                                                                              : code(o->get_default_str());
-    out += fmt::format("| {} | {} | {} | {} | {} |\n", code(o->get_name(false, true)), cell(type), cell(def), cell(range),
-                       cell(o->get_description()));
+    out += fmt::format("| {} | {} | {} | {} | {} |\n", code(o->get_name(false, true)), cell(type), cell(def),
+                       cell(range), cell(o->get_description()));
   }
   return out;
 }

@@ -22,15 +22,18 @@ namespace {
 class CompareCommand : public Command {
  public:
   void configure(CLI::App& sub) override {
-    sub.add_option("--library-from", from_, "Element library of the first machine (default: configs/library/nano16.json)");
-    sub.add_option("--library-to", to_, "Element library of the second machine (default: configs/library/micro27.json)");
+    sub.add_option("--library-from", from_,
+                   "Element library of the first machine (default: configs/library/nano16.json)");
+    sub.add_option("--library-to", to_,
+                   "Element library of the second machine (default: configs/library/micro27.json)");
     sub.add_option("-o,--output", output_, "Run folder (default: out/compare-<library>-<library>, the file names)")
         ->check(check::OutputFolder);
-    sub.footer(std::string("Nearest equivalents: ") + oned::kDistanceDefinition +
-               ". Warns (terminal, run.json, equivalents.md) where the two libraries differ in numerics, in resolution "
-               "dx/D or in calibration Reynolds number, and states each library's error bound. bauer2016_checks.md checks "
-               "the statements of Bauer 2016 §4.3 on triple- against double-flighted elements with the coefficients' "
-               "errors.");
+    sub.footer(
+        std::string("Nearest equivalents: ") + oned::kDistanceDefinition +
+        ". Warns (terminal, run.json, equivalents.md) where the two libraries differ in numerics, in resolution "
+        "dx/D or in calibration Reynolds number, and states each library's error bound. bauer2016_checks.md checks "
+        "the statements of Bauer 2016 §4.3 on triple- against double-flighted elements with the coefficients' "
+        "errors.");
   }
 
   int run(const Context& ctx) override {
@@ -72,5 +75,6 @@ class CompareCommand : public Command {
 };
 
 }  // namespace
-TSESIM_REGISTER_COMMAND(CompareCommand, "compare", 11, "Characteristics of two element libraries side by side, nearest equivalents");
+TSESIM_REGISTER_COMMAND(CompareCommand, "compare", 11,
+                        "Characteristics of two element libraries side by side, nearest equivalents");
 }  // namespace tsesim::app

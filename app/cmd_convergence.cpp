@@ -23,8 +23,8 @@ class ConvergenceCommand : public Command {
                    "(repeatable, e.g. gap=a.json,b.json,c.json)")
         ->required();
     sub.add_option("--against", against_,
-                   "What the libraries of a series differ in: spacing (their particle spacing, extrapolated to dx -> 0) "
-                   "or reynolds (their Re_E = n D^2 rho / eta, extrapolated to Re -> 0)")
+                   "What the libraries of a series differ in: spacing (their particle spacing, extrapolated to "
+                   "dx -> 0) or reynolds (their Re_E = n D^2 rho / eta, extrapolated to Re -> 0)")
         ->check(CLI::IsMember({"spacing", "reynolds"}));
     sub.add_option("--assumed-order", order_, "Order p of q0 + b dx^p used where a series has only two spacings")
         ->check(check::InRange(0.5, 4.0));
@@ -49,7 +49,8 @@ class ConvergenceCommand : public Command {
       series.push_back(std::move(one));
     }
     const auto result = calib::spacing_convergence(
-        element_, series, order_, against_ == "reynolds" ? calib::StudyVariable::reynolds : calib::StudyVariable::spacing);
+        element_, series, order_,
+        against_ == "reynolds" ? calib::StudyVariable::reynolds : calib::StudyVariable::spacing);
     RunFolder folder(out_.empty() ? default_output_dir("convergence", element_) : std::filesystem::path(out_),
                      "convergence", ctx.command_line);
     calib::write_convergence_files(folder, result);

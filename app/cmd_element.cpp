@@ -1,4 +1,5 @@
-// tsesim element: one fully filled screw element in SPH (Bauer 2016 §3.3): V*, Δp*, P* and, on request, tracer mixing.
+// tsesim element: one fully filled screw element in SPH (Bauer 2016 §3.3): V*, Δp*, P* and, on request, tracer
+// mixing.
 #include <unistd.h>
 
 #include <cmath>
@@ -112,7 +113,8 @@ class ElementCommand : public Command {
     sub.add_option("--packing-pressure-Pa", o_.packing_pressure, "Constant pressure that packs the start [Pa]")
         ->check(check::Positive);
     sub.add_option("--start-density-ratio", o_.initial_density_ratio,
-                   "rho_init/rho0 of a dense initial lattice (0: plain lattice at dx; <0: Bauer 2016 Table 3.2 rho_0 / rho)")
+                   "rho_init/rho0 of a dense initial lattice (0: plain lattice at dx; <0: Bauer 2016 Table 3.2 "
+                   "rho_0 / rho)")
         ->check(check::Finite);
     add_element_numerics_options(sub, cell_mm_, "the full element with --mixing", c_);
     options_->add("dt_s", o_.fixed_dt);
@@ -129,11 +131,12 @@ class ElementCommand : public Command {
                    "ParaView files every this many revolutions: particles and screws (.vtp), the barrel and one "
                    ".pvd in <output>/particles (0: none)")
         ->check(check::NonNegative);
-    checkpoint_opt_ = sub.add_option("--checkpoint-min", checkpoint_min_,
-                                     "Write a checkpoint every this many minutes of wall time into .<output>.checkpoint/ "
-                                     "beside the output folder, and resume from it when the same run is started again "
-                                     "(0: none; default none with --vtp-every-rev)")
-                          ->check(check::NonNegative);
+    checkpoint_opt_ =
+        sub.add_option("--checkpoint-min", checkpoint_min_,
+                       "Write a checkpoint every this many minutes of wall time into .<output>.checkpoint/ "
+                       "beside the output folder, and resume from it when the same run is started again "
+                       "(0: none; default none with --vtp-every-rev)")
+            ->check(check::NonNegative);
     sub.add_option("-o,--output", out_, "Run folder (default out/element-<ID>-fz<f_z>)")->check(check::OutputFolder);
   }
 
@@ -141,8 +144,8 @@ class ElementCommand : public Command {
     ensure_mpi();
     // Frames written before a kill would be lost on resuming, so the two are not asked for together.
     if (vtp_every_rev_ > 0 && checkpoint_opt_->count() && checkpoint_min_ > 0)
-      throw InputError("--checkpoint-min: a resumed run cannot restore the ParaView frames of --vtp-every-rev; give one "
-                       "of the two");
+      throw InputError("--checkpoint-min: a resumed run cannot restore the ParaView frames of --vtp-every-rev; "
+                       "give one of the two");
     const auto g = geometry::ElementGeometry::load(element_);
     apply_numerics(sph::load_numerics_preset(numerics_), g.element().type);
     o_.speed_rps = speed_rpm_ / 60.0;
@@ -153,7 +156,8 @@ class ElementCommand : public Command {
     c_.section_average = true;
     const std::string id = g.element().name;
     // The folder is made once the run has finished, so a run stopped by the guard leaves nothing behind.
-    const fs::path out = out_.empty() ? default_output_dir("element", fmt::format("{}-fz{:g}", id, o_.fz)) : fs::path(out_);
+    const fs::path out =
+        out_.empty() ? default_output_dir("element", fmt::format("{}-fz{:g}", id, o_.fz)) : fs::path(out_);
     // One writer: a second run into this folder (and its checkpoint folder beside it) is refused before any work,
     // the packing of the start included.
     hold_folder_lock(out, "output folder");
@@ -163,8 +167,8 @@ class ElementCommand : public Command {
     spdlog::info("{}: {} particles, dx = {:.4g} mm, cell {:.4g} mm, dt = {:.3g} s, p_bg = {:g} Pa{}", id,
                  sim.particles().size(), scene.dx * 1e3, scene.cell_length * 1e3, sim.dt(),
                  scene.setup.fluid.background_pressure, scene.start_from_table ? " (Table 3.2)" : "");
-    spdlog::info("start lattice: rho_init/rho0 = {:.4g} at {:.4g} mm, {:.3g} mm or more from the walls", scene.initial_density_ratio,
-                 scene.initial_spacing * 1e3, scene.initial_wall_distance * 1e3);
+    spdlog::info("start lattice: rho_init/rho0 = {:.4g} at {:.4g} mm, {:.3g} mm or more from the walls",
+                 scene.initial_density_ratio, scene.initial_spacing * 1e3, scene.initial_wall_distance * 1e3);
 
     std::optional<ParticleFrames> frames;
     sph::StepObserver observer;
@@ -225,10 +229,10 @@ class ElementCommand : public Command {
     if (is_output_rank() && summary.contains("warnings"))
       for (const auto& w : summary["warnings"]) spdlog::warn("{}: {}", id, w.get<std::string>());
     if (is_output_rank())
-      fmt::print("{}  f_z = {:g} m/s2: V* = {:.5f} ± {:.5f}, dp* = {:.4g}, P* = {:.4g} ± {:.3g}  ({}, {:.2f} rev, {:.0f} s)\n",
-                 id, o_.fz, summary["V_star"].get<double>(), r.v.average.stderr_mean, r.dp_star,
-                 summary["P_star"].get<double>(), r.p.average.stderr_mean, r.stop_reason, r.revolutions,
-                 r.wall_seconds);
+      fmt::print(
+          "{}  f_z = {:g} m/s2: V* = {:.5f} ± {:.5f}, dp* = {:.4g}, P* = {:.4g} ± {:.3g}  ({}, {:.2f} rev, {:.0f} s)\n",
+          id, o_.fz, summary["V_star"].get<double>(), r.v.average.stderr_mean, r.dp_star,
+          summary["P_star"].get<double>(), r.p.average.stderr_mean, r.stop_reason, r.revolutions, r.wall_seconds);
   }
 
   void write_section_fields(RunFolder& folder, const sph::ElementScene& scene, const sph::ElementRunResult& r) const {

@@ -37,7 +37,8 @@ class GeometryCommand : public Command {
     sub.add_flag("--json", json_,
                  "Print the derived quantities as one JSON object (A_free_mm2, V_free_mm3, length_mm, period_mm, "
                  "tip_angle_deg, channel_depth_mm, clearances and the smallest 3-D screw gap in mm)");
-    sub.add_option("--angle-deg", angle_deg_, "Screw rotation angle of the pictures, the surface and the STL files, in the running sense [deg]")
+    sub.add_option("--angle-deg", angle_deg_,
+                   "Screw rotation angle of the pictures, the surface and the STL files, in the running sense [deg]")
         ->check(check::Finite);
     sub.add_option("--z-mm", z_mm_, "Axial position of the cross-section picture [mm]")->check(check::Finite);
     sub.add_option("-o,--output", output_, "Run folder (default out/geometry-<element>)")->check(check::OutputFolder);
@@ -59,7 +60,8 @@ class GeometryCommand : public Command {
     if (!(std::abs(z_mm_) < 1e6)) throw InputError(fmt::format("--z-mm {}: expected a finite position", z_mm_));
 
     const std::string stem = std::filesystem::path(element_).stem().string();
-    RunFolder folder(output_.empty() ? default_output_dir("geometry", g.machine().name + "-" + stem) : std::filesystem::path(output_),
+    RunFolder folder(output_.empty() ? default_output_dir("geometry", g.machine().name + "-" + stem)
+                                     : std::filesystem::path(output_),
                      "geometry", ctx.command_line);
     // The screws run clockwise seen from +z (screw_wall.hpp), so the running sense is a negative turn.
     const double turn = -angle_deg_ / deg, z = 1e-3 * z_mm_;

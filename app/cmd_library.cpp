@@ -49,7 +49,8 @@ class LibraryCommand : public Command {
     const auto checks = calib::trend_checks(lib);
     if (json_) {
       nlohmann::json out = nlohmann::json::array();
-      for (const auto& c : checks) out.push_back({{"claim", c.claim}, {"verdict", c.verdict}, {"evidence", c.evidence}});
+      for (const auto& c : checks)
+        out.push_back({{"claim", c.claim}, {"verdict", c.verdict}, {"evidence", c.evidence}});
       std::puts(out.dump(2).c_str());
       return 0;
     }
@@ -57,7 +58,10 @@ class LibraryCommand : public Command {
                            lib.at("elements").size()).c_str(), stdout);
     std::fputs(calib::library_table(lib).c_str(), stdout);
     std::fputs(("\n" + calib::numerical_error_notes(lib)).c_str(), stdout);
-    std::fputs("\nchecks (the trends of Bauer 2016 §4.1 and Stokes reciprocity; a step counts when it exceeds t combined standard errors, t Student's 95 % quantile):\n", stdout);
+    std::fputs(
+        "\nchecks (the trends of Bauer 2016 §4.1 and Stokes reciprocity; a step counts when it exceeds t combined "
+        "standard errors, t Student's 95 % quantile):\n",
+        stdout);
     for (const auto& c : checks)
       std::fputs(fmt::format("  {:<48} {:<16} {}\n", c.claim, c.verdict, c.evidence).c_str(), stdout);
     return 0;
@@ -102,5 +106,6 @@ class LibraryCommand : public Command {
 };
 
 }  // namespace
-TSESIM_REGISTER_COMMAND(LibraryCommand, "library", 55, "Table and the trend checks of Bauer 2016 of an element library; merge libraries");
+TSESIM_REGISTER_COMMAND(LibraryCommand, "library", 55,
+                        "Table and the trend checks of Bauer 2016 of an element library; merge libraries");
 }  // namespace tsesim::app

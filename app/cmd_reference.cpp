@@ -1,5 +1,6 @@
 // tsesim reference: the command-line reference of docs/reference/cli.md, printed from the declarations of every
-// command, or with --numerics the numerical parameters' reference of docs/reference/numerics.md. Hidden from --help: it documents the program rather than running part of it.
+// command, or with --numerics the numerical parameters' reference of docs/reference/numerics.md. Hidden from --help: it
+// documents the program rather than running part of it.
 #include <cstdio>
 
 #include "app/cli_reference.hpp"

@@ -30,7 +30,8 @@ class RunCommand : public Command {
  public:
   void configure(CLI::App& sub) override {
     sub.add_option("screw", screw_, "Screw configuration (path, or name in configs/screws)")->required();
-    sub.add_option("--library", library_, "Element library JSON (default: the configuration's, else configs/library/<machine>.json)");
+    sub.add_option("--library", library_,
+                   "Element library JSON (default: the configuration's, else configs/library/<machine>.json)");
     sub.add_option("-o,--output", output_, "Run folder (default: out/run-<screw name>)")
         ->check(check::OutputFolder);
     sub.add_option("--feed-kg-h", feed_kg_h_, "Feed rate in kg/h, overrides operating_point.feed_kg_h")
@@ -54,7 +55,8 @@ class RunCommand : public Command {
   int run(const Context& ctx) override {
     using namespace tsesim::oned;
     ScrewConfig cfg = load_screw_config(config::resolve(screw_, "screws"));
-    const std::filesystem::path out = output_.empty() ? default_output_dir("run", cfg.name) : std::filesystem::path(output_);
+    const std::filesystem::path out =
+        output_.empty() ? default_output_dir("run", cfg.name) : std::filesystem::path(output_);
     hold_folder_lock(out, "output folder");  // a second run into it is refused before any work
     if (feed_kg_h_) cfg.op.feed_kg_s = *feed_kg_h_ / 3600.0;
     if (speed_rpm_) cfg.op.speed_rev_s = *speed_rpm_ / 60.0;
@@ -84,8 +86,8 @@ class RunCommand : public Command {
     const Rtd rtd = residence_time_distribution(model, result.fill);
     std::optional<MeltTemperatures> temperatures;
     if (barrel) temperatures = melt_temperatures(model, profiles, analysis, *barrel);
-    const auto limits = check_limits(load_machine_limits(cfg.machine), profiles.power_W, model.operating_point().speed_rev_s,
-                                     profiles.peak_pressure_Pa);
+    const auto limits = check_limits(load_machine_limits(cfg.machine), profiles.power_W,
+                                     model.operating_point().speed_rev_s, profiles.peak_pressure_Pa);
     for (const auto& c : limits)
       if (c.exceeded()) spdlog::warn("beyond the machine's limits: {}", c.message());
 

@@ -31,13 +31,15 @@ class ScaleupCommand : public Command {
  public:
   void configure(CLI::App& sub) override {
     sub.add_option("screw", screw_, "Screw configuration of the process (path, or name in configs/screws)")->required();
-    sub.add_option("--library-from", from_,
-                   "Element library of the process's machine (default: the configuration's, else configs/library/<machine>.json)");
+    sub.add_option(
+        "--library-from", from_,
+        "Element library of the process's machine (default: the configuration's, else configs/library/<machine>.json)");
     sub.add_option("--library-to", to_,
-                   "Element library of the target machine (default: configs/library/<machine>.json of --screw-to, else micro27.json)");
+                   "Element library of the target machine (default: configs/library/<machine>.json of --screw-to, else "
+                   "micro27.json)");
     sub.add_option("--screw-to", screw_to_,
-                   "Screw configuration on the target machine (default: derived, geometrically similar: zones, T/D and L/D "
-                   "kept)");
+                   "Screw configuration on the target machine (default: derived, geometrically similar: zones, T/D "
+                   "and L/D kept)");
     sub.add_option("--feed-kg-h", feed_kg_h_, "Process feed rate in kg/h, overrides operating_point.feed_kg_h")
         ->check(check::Positive);
     sub.add_option("--speed-rpm", speed_rpm_, "Process screw speed in 1/min, overrides operating_point.speed_rpm")
@@ -51,18 +53,19 @@ class ScaleupCommand : public Command {
                    "numerics.cell_length_mm (a derived screw takes the process's cells)")
         ->check(check::Positive);
     sub.add_flag("--error-spread", error_spread_,
-                 "Also re-solve equal_sme with each coefficient of each library at -/+ its error (stated in the library: "
-                 "statistical and numerical) and report the speed's range (error_spread.csv; about 4 1-D model runs per "
-                 "coefficient)");
+                 "Also re-solve equal_sme with each coefficient of each library at -/+ its error (stated in the "
+                 "library: statistical and numerical) and report the speed's range (error_spread.csv; about 4 1-D "
+                 "model runs per coefficient)");
     sub.add_option("-o,--output", output_, "Run folder (default: out/scaleup-<screw name>)")
         ->check(check::OutputFolder);
     sub.footer(
         "Rules at equal V* = Q/(n D^3): equal_vstar n2 = n1; throughput_power_law Q2 = Q1 (D2/D1)^x; "
         "equal_tip_speed n2 = n1 D1/D2; equal_max_shear_rate n2 = n1 (D1/D2)(gap2/gap1); equal_sme, "
         "equal_residence_time and equal_melt_temperature solve n2 with the 1-D model. equal_kneading_fill solves the "
-        "feed at n2 = n1. equal_sme_and_kneading_fill and equal_melt_temperature_at_power_law (Q2 = Q1 (D2/D1)^x) solve "
-        "speed and feed together, within the target machine's speed range. A derived target screw keeps L/D, the zones and each element's T/D (nearest catalog "
-        "element of its class), scales the die by D2/D1 and keeps the process's cells. Warnings name what differs "
+        "feed at n2 = n1. equal_sme_and_kneading_fill and equal_melt_temperature_at_power_law (Q2 = Q1 (D2/D1)^x) "
+        "solve speed and feed together, within the target machine's speed range. A derived target screw keeps L/D, "
+        "the zones and each element's T/D (nearest catalog element of its class), scales the die by D2/D1 and keeps "
+        "the process's cells. Warnings name what differs "
         "between the two libraries' numerics and every substitution without a close element.");
   }
 
@@ -72,8 +75,9 @@ class ScaleupCommand : public Command {
     if (feed_kg_h_) cfg.op.feed_kg_s = *feed_kg_h_ / 3600.0;
     if (speed_rpm_) cfg.op.speed_rev_s = *speed_rpm_ / 60.0;
     if (cell_mm_) cfg.numerics.cell_length_m = *cell_mm_ * 1e-3;
-    const auto from_path = !from_.empty() || !cfg.library.empty() ? library_path(cfg, from_)
-                                                                  : library_or_shipped("", cfg.machine, "--library-from");
+    const auto from_path = !from_.empty() || !cfg.library.empty()
+                               ? library_path(cfg, from_)
+                               : library_or_shipped("", cfg.machine, "--library-from");
     std::optional<std::filesystem::path> screw_to;
     if (!screw_to_.empty()) screw_to = config::resolve(screw_to_, "screws");
     const std::string to_machine = screw_to ? load_screw_config(*screw_to).machine : "micro27";
@@ -118,7 +122,8 @@ class ScaleupCommand : public Command {
       family.push_back({x, &runs.at(propose(ScaleRule::throughput_power_law, at_x, runs.metrics()).op)});
     }
     ScaleupStatements statements{warnings, oned::statements(bounds), std::nullopt};
-    if (error_spread_) statements.spread = spread_of_equal_sme(proposals, {cfg, from, to, target, in}, statements.warnings);
+    if (error_spread_)
+      statements.spread = spread_of_equal_sme(proposals, {cfg, from, to, target, in}, statements.warnings);
     for (const auto& w : statements.warnings) spdlog::warn("{}", w);
     log_error_bounds(bounds);
     if (statements.spread) spdlog::info("{}", spread_statement(*statements.spread));
@@ -168,5 +173,6 @@ class ScaleupCommand : public Command {
 };
 
 }  // namespace
-TSESIM_REGISTER_COMMAND(ScaleupCommand, "scaleup", 12, "Scale a process to another machine by named rules, 1-D model of each");
+TSESIM_REGISTER_COMMAND(ScaleupCommand, "scaleup", 12,
+                        "Scale a process to another machine by named rules, 1-D model of each");
 }  // namespace tsesim::app

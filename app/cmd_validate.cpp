@@ -39,20 +39,24 @@ class ValidateCommand : public Command {
     options_->add("shifting_speed_m_s", opt_.shifting_speed, " (the flows' largest speed is 1 cm/s)");
     options_->add("tensile_instability_control", opt_.tensile_instability_control);
     options_->add("dt_factor", opt_.dt_factor);
-    auto* packed = sub.add_flag("--packed-lattice-start", opt_.packed_lattice_start,
-                                "Start the annulus cases as the element scenes do (lattice, packed) instead of on rings");
+    auto* packed =
+        sub.add_flag("--packed-lattice-start", opt_.packed_lattice_start,
+                     "Start the annulus cases as the element scenes do (lattice, packed) instead of on rings");
     sub.add_option("--lattice-min-wall-distance-over-dx", opt_.lattice_min_wall_distance_over_dx,
-                   "With --packed-lattice-start: drop lattice points closer than this to a wall [dx] (0.5: the element scenes' old start)")
+                   "With --packed-lattice-start: drop lattice points closer than this to a wall [dx] (0.5: the element "
+                   "scenes' old start)")
         ->check(check::InRange(0.0, 1.0))
         ->needs(packed);
     sub.add_option("--pbg-over-rho-c2", opt_.background_pressure_over_rho_c2,
-                   "With --packed-lattice-start: background pressure / (rho c^2) [-] (0.0035: 1400 Pa in an element scene, 0.0125: 5000 Pa)")
+                   "With --packed-lattice-start: background pressure / (rho c^2) [-] (0.0035: 1400 Pa in an element "
+                   "scene, 0.0125: 5000 Pa)")
         ->check(check::InRange(0.0, 0.1))
         ->needs(packed);
     sub.add_flag("--hold-free-volume", opt_.hold_volume,
                  "With --packed-lattice-start: particle mass rho0 V / N and sum m/rho held at V, as the element option")
         ->needs(packed);
-    sub.add_option("--gap-over-dx", opt_.gap_over_dx, "Gap width of a single gap_* case [dx]")->check(check::InRange(0.1, 8.0));
+    sub.add_option("--gap-over-dx", opt_.gap_over_dx, "Gap width of a single gap_* case [dx]")
+        ->check(check::InRange(0.1, 8.0));
     options_->add("gap_model", opt_.gap.enabled);
     options_->add("gap_threshold_over_dx", opt_.gap.threshold_over_dx);
     options_->add("kernel", kernel_);
@@ -140,5 +144,7 @@ class ValidateCommand : public Command {
 };
 
 }  // namespace
-TSESIM_REGISTER_COMMAND(ValidateCommand, "validate", 30, "SPH solver against exact solutions (Poiseuille, Couette, Taylor-Couette, annulus, unresolved gaps)");
+TSESIM_REGISTER_COMMAND(
+    ValidateCommand, "validate", 30,
+    "SPH solver against exact solutions (Poiseuille, Couette, Taylor-Couette, annulus, unresolved gaps)");
 }  // namespace tsesim::app

@@ -64,11 +64,13 @@ class WindowCommand : public Command {
  public:
   void configure(CLI::App& sub) override {
     sub.add_option("screw", screw_, "Screw configuration (path, or name in configs/screws)")->required();
-    sub.add_option("--library", library_, "Element library JSON (default: the configuration's, else configs/library/<machine>.json)");
+    sub.add_option("--library", library_,
+                   "Element library JSON (default: the configuration's, else configs/library/<machine>.json)");
     sub.add_option("--feed-kg-h", feed_, "Feed rates A:B in kg/h")->required();
     sub.add_option("--speed-rpm", speed_, "Screw speeds C:D in 1/min")->required();
     sub.add_option("--points", points_, "Values per axis (default 20)")->check(CLI::Range(1, 1000));
-    sub.add_option("-o,--output", output_, "Output folder (default: out/window-<screw name>)")->check(check::OutputFolder);
+    sub.add_option("-o,--output", output_, "Output folder (default: out/window-<screw name>)")
+        ->check(check::OutputFolder);
   }
 
   int run(const Context& ctx) override {
@@ -82,16 +84,17 @@ class WindowCommand : public Command {
 
     const auto step = [this](const Interval& i) { return points_ > 1 ? (i.hi - i.lo) / (points_ - 1) : i.lo; };
     const auto t0 = std::chrono::steady_clock::now();
-    const auto points = operating_window(screw, cfg, grid(feed.lo, feed.hi, points_), grid(speed.lo, speed.hi, points_), limits);
+    const auto points =
+        operating_window(screw, cfg, grid(feed.lo, feed.hi, points_), grid(speed.lo, speed.hi, points_), limits);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    RunFolder folder(output_.empty() ? default_output_dir("window", cfg.name) : std::filesystem::path(output_), "window",
-                     ctx.command_line);
+    RunFolder folder(output_.empty() ? default_output_dir("window", cfg.name) : std::filesystem::path(output_),
+                     "window", ctx.command_line);
     folder.write_text("window.csv", window_csv(points));
     for (const auto& q : kQuantities) {
       if (q.column == 6 && !cfg.barrel) continue;
-      render_plot(folder, std::string("window_") + q.stem, window_plot_script(q.column, q.title, step(speed), step(feed)),
-                  900, 700);
+      render_plot(folder, std::string("window_") + q.stem,
+                  window_plot_script(q.column, q.title, step(speed), step(feed)), 900, 700);
     }
     std::size_t feasible = 0, within = 0;
     for (const auto& w : points) {

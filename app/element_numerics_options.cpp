@@ -6,7 +6,8 @@ namespace tsesim::app {
 
 void add_element_numerics_options(CLI::App& sub, double& cell_length_mm, const std::string& cell_help,
                                   sph::ElementRunControl& control) {
-  sub.add_option("--cell-length-mm", cell_length_mm, "Simulated axial length [mm] (0: the shortest period; " + cell_help + ")")
+  sub.add_option("--cell-length-mm", cell_length_mm,
+                 "Simulated axial length [mm] (0: the shortest period; " + cell_help + ")")
       ->check(check::NonNegative);
   sub.add_option("--min-tau", control.min_relaxation_times,
                  "Viscous relaxation times tau = rho H^2/(pi^2 eta) at least before stopping on convergence")
