@@ -2,20 +2,20 @@
 // gives: operating points per element (calib/campaign_plan), runs cached and resumed (calib/run_cache), spread over
 // MPI ranks under mpirun, characteristic fits, left-handed twins by mirror symmetry, plots, and the library written
 // atomically once the 1-D model's loader accepts it.
-#include <cmath>
 #include <filesystem>
-#include <map>
-#include <optional>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
+#include "app/calibrate_results.hpp"
 #include "app/command.hpp"
-#include "app/option_checks.hpp"
 #include "app/element_numerics_options.hpp"
+#include "app/element_overrides.hpp"
 #include "app/element_run_options.hpp"
+#include "app/option_checks.hpp"
 #include "app/parameter_options.hpp"
 #include "calib/calibration_plots.hpp"
 #include "calib/element_point_runner.hpp"
@@ -68,8 +68,9 @@ class CalibrateCommand : public Command {
     const ElementPlans plans = plan_elements(request);
     log_campaign(request, plans);
     const auto results = run_element_points(request, plans);
-    const Fits fits = fit_elements(plans, results);
-    const LibraryContents library = assemble_library(request, plans, fits);
+    const ElementFits fits = fit_elements(plans, results);
+    const LibraryContents library =
+        assemble_library(request.sel, plans, fits, request.root / "elements" / machine_);
     const bool written = write_outputs(ctx, request, plans, fits, library);
     return campaign_status(fits, library, written);
   }
@@ -104,13 +105,14 @@ class CalibrateCommand : public Command {
 
   // The element runs' numerics and their per-element settings.
   void add_numerics_options(CLI::App& sub) {
-    sub.add_option("--element-dx-mm", element_dx_, "Spacing of one element, ID=MM (repeatable), e.g. C15-SG=0.10");
+    sub.add_option("--element-dx-mm", element_args_.dx_mm,
+                   "Spacing of one element, ID=MM (repeatable), e.g. C15-SG=0.10");
     options_.emplace(sub);
     add_element_run_options(*options_, sub, run_targets());
     add_numerics_option(sub, numerics_, kElementNumericsHelp);
-    sub.add_option("--element-pbg-Pa", element_pbg_,
+    sub.add_option("--element-pbg-Pa", element_args_.pbg_Pa,
                    "Background pressure of one element, ID=PA (repeatable), e.g. K60=5000");
-    sub.add_option("--element-repulsion-r0-over-dx", element_r0_,
+    sub.add_option("--element-repulsion-r0-over-dx", element_args_.r0_over_dx,
                    "Range of the wall repulsion / dx of one element, ID=R (repeatable), e.g. K60=0.125");
   }
 
@@ -119,9 +121,9 @@ class CalibrateCommand : public Command {
     sub.add_option("--points", points_,
                    "Operating points per element (at least 3 for a conveying element, 2 for a flow-neutral one)")
         ->check(check::InRange(2, 20));
-    sub.add_option("--element-points", element_points_,
+    sub.add_option("--element-points", element_args_.points,
                    "Operating points of one element, ID=N (repeatable), e.g. K60=2");
-    sub.add_option("--element-extra-points", element_extra_points_,
+    sub.add_option("--element-extra-points", element_args_.extra_points,
                    "Extra points of one element's plan, ID=N (repeatable), e.g. K30=0");
     sub.add_option("--extra-points", extra_points_, "Points a conveying element's plan may add where its line misses "
                                                     "its points by more than their errors")
@@ -143,12 +145,12 @@ class CalibrateCommand : public Command {
         ->check(check::Positive);
     sub.add_flag("--mixing", mixing_, "Run each element's mixing run (tracers) unless cached; without it the k values "
                                       "of cached mixing runs are kept");
-    sub.add_option("--element-spin-up-rev", element_spin_up_rev_,
+    sub.add_option("--element-spin-up-rev", element_args_.spin_up_rev,
                    "Spin-up of one element's characteristic runs, ID=REV (repeatable), e.g. K30=0");
-    sub.add_option("--element-max-rev", element_max_rev_,
+    sub.add_option("--element-max-rev", element_args_.max_rev,
                    "Revolution limit of one element's characteristic runs, ID=REV (repeatable), e.g. C15=3 (its mixing "
                    "run keeps --max-rev)");
-    sub.add_option("--element-mixing-rev", element_mixing_rev_,
+    sub.add_option("--element-mixing-rev", element_args_.mixing_rev,
                    "Revolutions of one element's mixing run, ID=R (repeatable), e.g. C15=5");
   }
 
@@ -184,41 +186,9 @@ class CalibrateCommand : public Command {
     std::vector<calib::ConvergenceStudyFile> studies;
   };
 
-  // The --element-* options: ID -> value.
-  struct ElementOverrides {
-    std::map<std::string, double> dx_mm, r0_over_dx, pbg_Pa, points, extra_points, mixing_rev, spin_up_rev, max_rev;
-    std::vector<std::pair<const char*, const std::map<std::string, double>*>> by_option() const {
-      return {{"--element-dx-mm", &dx_mm},           {"--element-repulsion-r0-over-dx", &r0_over_dx},
-              {"--element-pbg-Pa", &pbg_Pa},         {"--element-points", &points},
-              {"--element-extra-points", &extra_points}, {"--element-mixing-rev", &mixing_rev},
-              {"--element-spin-up-rev", &spin_up_rev}, {"--element-max-rev", &max_rev}};
-    }
-  };
-
-  // The simulated elements, in the selection's order: each one's run setup, plan task and config.
-  struct ElementPlans {
-    std::vector<calib::ElementRunSetup> setups;
-    std::vector<calib::ElementTask> tasks;
-    std::vector<json> configs;
-    json characteristic_runs = json::object();  // each element's spin-up and revolution limit, for run.json
-  };
-
   // The spin-up and revolution limit of an element's characteristic runs.
   struct CharacteristicRevolutions {
     double spin_up = 0.0, limit = 0.0;
-  };
-
-  // The fitted elements by ID; a failed run or fit is a message, and the worst failure sets the exit code.
-  struct Fits {
-    std::map<std::string, calib::CalibratedElement> done;
-    std::vector<std::string> failures;
-    calib::Failure worst = calib::Failure::none;
-  };
-
-  // The library's elements in its order, the mirrored twins included, and the ones it lacks.
-  struct LibraryContents {
-    std::vector<calib::CalibratedElement> elements;
-    std::vector<std::string> missing;
   };
 
   CampaignRequest resolve_request() const {
@@ -262,28 +232,8 @@ class CalibrateCommand : public Command {
     return studies;
   }
 
-  ElementOverrides parse_element_overrides() const {
-    ElementOverrides o;
-    o.dx_mm = per_element(element_dx_, "--element-dx-mm", "MM");
-    o.r0_over_dx = per_element(element_r0_, "--element-repulsion-r0-over-dx", "R");
-    o.pbg_Pa = per_element(element_pbg_, "--element-pbg-Pa", "PA");
-    o.points = per_element(element_points_, "--element-points", "N");
-    for (const auto& [id, n] : o.points)
-      if (n != std::floor(n) || n < 2 || n > 20)
-        throw InputError(
-            fmt::format("--element-points {}={:g}: expected a whole number of points from 2 to 20", id, n));
-    o.extra_points = per_element(element_extra_points_, "--element-extra-points", "N", true);
-    for (const auto& [id, n] : o.extra_points)
-      if (n != std::floor(n) || n > 10)
-        throw InputError(fmt::format("--element-extra-points {}={:g}: expected a whole number from 0 to 10", id, n));
-    o.mixing_rev = per_element(element_mixing_rev_, "--element-mixing-rev", "R");
-    o.spin_up_rev = per_element(element_spin_up_rev_, "--element-spin-up-rev", "REV", true);
-    o.max_rev = per_element(element_max_rev_, "--element-max-rev", "REV");
-    return o;
-  }
-
   ElementPlans plan_elements(const CampaignRequest& request) const {
-    const ElementOverrides overrides = parse_element_overrides();
+    const ElementOverrides overrides = parse_element_overrides(element_args_);
     ElementPlans plans;
     for (const auto& id : request.sel.simulate) add_element_plan(id, overrides, plans);
     check_idle_overrides(request, overrides);
@@ -418,59 +368,9 @@ class CalibrateCommand : public Command {
                                runner.runner(), ranks);
   }
 
-  static Fits fit_elements(const ElementPlans& plans, const std::vector<calib::ElementCampaign>& results) {
-    Fits fits;
-    for (std::size_t i = 0; i < plans.tasks.size(); ++i) {
-      const auto& task = plans.tasks[i];
-      if (!results[i].ok()) {
-        fits.failures.push_back(results[i].message);
-        fits.worst = worse(fits.worst, results[i].failure);
-        continue;
-      }
-      try {
-        fits.done.emplace(task.name, calib::calibrate_element(task.name, plans.setups[i].geometry, plans.configs[i],
-                                                              results[i], task.neutral,
-                                                              results[i].points.front().inputs));
-      } catch (const std::exception& e) {  // e.g. points that do not fix a line
-        fits.failures.push_back(fmt::format("{}: the fit failed: {}", task.name, e.what()));
-        fits.worst = worse(fits.worst, calib::Failure::internal);
-      }
-    }
-    return fits;
-  }
-
-  LibraryContents assemble_library(const CampaignRequest& request, const ElementPlans& plans, const Fits& fits) const {
-    LibraryContents library;
-    for (const auto& id : request.sel.library) {
-      const auto twin = request.sel.mirrored_from.find(id);
-      const bool mirrored = twin != request.sel.mirrored_from.end();
-      if (!fits.done.count(mirrored ? twin->second : id))
-        library.missing.push_back(id);
-      else if (mirrored)
-        library.elements.push_back(mirrored_twin(request, plans, fits, id, twin->second));
-      else
-        library.elements.push_back(fits.done.at(id));
-    }
-    return library;
-  }
-
-  // Left-handed `id` mirrored from the fit of `twin`, and compared with its own fit where it was simulated too
-  // (--check-mirror).
-  calib::CalibratedElement mirrored_twin(const CampaignRequest& request, const ElementPlans& plans, const Fits& fits,
-                                         const std::string& id, const std::string& twin) const {
-    auto lh = calib::mirrored_element(fits.done.at(twin), id, left_config(request, plans, id, twin));
-    if (fits.done.count(id)) {
-      lh.provenance["mirror_check"] = calib::mirror_check(fits.done.at(id), lh);
-      if (is_output_rank())
-        spdlog::info("mirror check {} (simulated) against {} mirrored: {}", id, twin,
-                     lh.provenance["mirror_check"].dump());
-    }
-    return lh;
-  }
-
   // The plots of the fitted elements, the library where it is to be written, and run.json; whether it was written.
-  bool write_outputs(const Context& ctx, const CampaignRequest& request, const ElementPlans& plans, const Fits& fits,
-                     const LibraryContents& library) const {
+  bool write_outputs(const Context& ctx, const CampaignRequest& request, const ElementPlans& plans,
+                     const ElementFits& fits, const LibraryContents& library) const {
     std::vector<calib::CalibratedElement> plotted;
     for (const auto& [id, e] : fits.done) plotted.push_back(e);
     RunFolder folder(request.run_dir, "calibrate", ctx.command_line);
@@ -530,44 +430,10 @@ class CalibrateCommand : public Command {
             {"min_tau", control_.min_relaxation_times}, {"window_tau", control_.window_relaxation_times},
             {"warm_start", warm_.on}, {"warm_min_tau", warm_.min_relaxation_times},
             {"points", points_}, {"overshoot", overshoot_}, {"extra_points", extra_points_},
-            {"element_points", element_points_}, {"element_extra_points", element_extra_points_},
-            {"mixing", mixing_}, {"mixing_rev", mixing_rev_}, {"element_mixing_rev", element_mixing_rev_},
-            {"element_spin_up_rev", element_spin_up_rev_}, {"element_max_rev", element_max_rev_},
+            {"element_points", element_args_.points}, {"element_extra_points", element_args_.extra_points},
+            {"mixing", mixing_}, {"mixing_rev", mixing_rev_}, {"element_mixing_rev", element_args_.mixing_rev},
+            {"element_spin_up_rev", element_args_.spin_up_rev}, {"element_max_rev", element_args_.max_rev},
             {"tracer_start_rev", tracer_start_rev_}, {"box_mm", box_mm_}};
-  }
-
-  // 0 when every element is in the library; else the failures and what became of the library, thrown as the worst
-  // failure's error (the other ranks return its exit code).
-  static int campaign_status(const Fits& fits, const LibraryContents& library, bool written) {
-    if (fits.failures.empty() && library.missing.empty()) return 0;
-    const auto& missing = library.missing;
-    const std::string what =
-        fmt::format("{}\n{}", fmt::join(fits.failures, "\n"),
-                    written ? fmt::format("library written without {} (--partial)", fmt::join(missing, ", "))
-                            : fmt::format("library not written: {} not calibrated{}", fmt::join(missing, ", "),
-                                          library.elements.empty() ? "" : " (--partial writes the rest)"));
-    if (!is_output_rank()) return exit_code(fits.worst);
-    if (fits.worst == calib::Failure::unstable) throw UnstableRunError(what);
-    if (fits.worst == calib::Failure::input) throw InputError(what);
-    throw std::runtime_error(what);
-  }
-
-  static double value_at(const std::map<std::string, double>& of, const std::string& id, double otherwise) {
-    const auto it = of.find(id);
-    return it == of.end() ? otherwise : it->second;
-  }
-  static std::optional<double> optional_at(const std::map<std::string, double>& of, const std::string& id) {
-    const auto it = of.find(id);
-    return it == of.end() ? std::nullopt : std::optional<double>(it->second);
-  }
-
-  // Unstable beats bad input beats internal: the exit code says the most specific thing.
-  static int severity(calib::Failure f) {
-    return f == calib::Failure::unstable ? 3 : f == calib::Failure::input ? 2 : f == calib::Failure::internal ? 1 : 0;
-  }
-  static calib::Failure worse(calib::Failure a, calib::Failure b) { return severity(b) > severity(a) ? b : a; }
-  static int exit_code(calib::Failure f) {
-    return f == calib::Failure::unstable ? kExitUnstable : f == calib::Failure::input ? kExitInputError : 1;
   }
 
   // The preset's numerics (--numerics, configs/numerics) for the options not given; its spin-up goes by element
@@ -603,39 +469,10 @@ class CalibrateCommand : public Command {
     if (unset("--mixing-rev")) mixing_rev_ = 1.0;
   }
 
-  // ID=VALUE pairs of a repeatable per-element option, VALUE finite and positive (or zero, where `zero_allowed`).
-  static std::map<std::string, double> per_element(const std::vector<std::string>& pairs, const char* option,
-                                                   const char* value, bool zero_allowed = false) {
-    const config::Range range = zero_allowed ? config::Range::non_negative() : config::Range::positive();
-    std::map<std::string, double> m;
-    for (const auto& s : pairs) {
-      const auto eq = s.find('=');
-      double v = 0.0;
-      if (eq == std::string::npos || eq == 0 || !CLI::detail::lexical_cast(s.substr(eq + 1), v) || !range.contains(v))
-        throw InputError(
-            fmt::format("{} \"{}\": expected ID={} with {} {}", option, s, value, value, range.describe()));
-      m[s.substr(0, eq)] = v;
-    }
-    return m;
-  }
-
-  // The geometry of a left-handed twin: its own config when it has one, else the twin's with the hand turned.
-  json left_config(const CampaignRequest& request, const ElementPlans& plans, const std::string& id,
-                   const std::string& twin) const {
-    const fs::path own = request.root / "elements" / machine_ / (id + ".json");
-    if (fs::is_regular_file(own)) return read_json(own);
-    const auto& simulated = request.sel.simulate;
-    json c = plans.configs[std::find(simulated.begin(), simulated.end(), twin) - simulated.begin()];
-    c["name"] = id;
-    c["hand"] = c.value("hand", "right") == "right" ? "left" : "right";
-    c["note"] = fmt::format("the mirror image of {} (no config of its own)", twin);
-    return c;
-  }
-
   static constexpr const char* kLibraryFile = "library.json";
   std::string machine_, cache_, output_, run_dir_;
-  std::vector<std::string> elements_, element_dx_, element_r0_, element_pbg_, element_points_, element_extra_points_,
-      element_mixing_rev_, element_spin_up_rev_, element_max_rev_, numerical_error_;
+  std::vector<std::string> elements_, numerical_error_;
+  ElementOverrideArgs element_args_;
   // The element run's own defaults (Bauer 2016 §3.3.3); apply_numerics replaces those of the library's numerics.
   double dx_mm_ = sph::ElementRunOptions{}.dx * 1e3, sound_speed_ = sph::ElementRunOptions{}.sound_speed,
          viscosity_ = sph::ElementRunOptions{}.viscosity;
