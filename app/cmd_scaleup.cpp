@@ -71,83 +71,138 @@ class ScaleupCommand : public Command {
 
   int run(const Context& ctx) override {
     using namespace tsesim::oned;
-    ScrewConfig cfg = scaleup_process_config(load_screw_config(config::resolve(screw_, "screws")));
-    if (feed_kg_h_) cfg.op.feed_kg_s = *feed_kg_h_ / 3600.0;
-    if (speed_rpm_) cfg.op.speed_rev_s = *speed_rpm_ / 60.0;
-    if (cell_mm_) cfg.numerics.cell_length_m = *cell_mm_ * 1e-3;
-    const auto from_path = !from_.empty() || !cfg.library.empty()
-                               ? library_path(cfg, from_)
-                               : library_or_shipped("", cfg.machine, "--library-from");
-    std::optional<std::filesystem::path> screw_to;
-    if (!screw_to_.empty()) screw_to = config::resolve(screw_to_, "screws");
-    const std::string to_machine = screw_to ? load_screw_config(*screw_to).machine : "micro27";
-    const auto to_path = library_or_shipped(to_, to_machine, "--library-to");
-    const ElementLibrary from = load_library(from_path), to = load_library(to_path);
+    const ScrewConfig cfg = process_config();
+    const ScaleupFiles files = resolve_files(cfg);
+    const ElementLibrary from = load_library(files.from_library), to = load_library(files.to_library);
 
     std::vector<std::string> warnings = numerics_warnings(from, to);
     const std::vector<ErrorBound> bounds = error_bounds(from, to);
     ProcessRun process(cfg, from);
-    TargetScrew target = screw_to ? given_target_screw(*screw_to, cfg, to) : derive_target_screw(cfg, from, to);
-    if (cell_mm_ && screw_to) {
-      target.config.numerics.cell_length_m = *cell_mm_ * 1e-3;
-      target.document["numerics"]["cell_length_mm"] = *cell_mm_;
-    }
+    const TargetScrew target = target_screw(files, cfg, from, to);
     for (auto& w : substitution_warnings(target, from.machine.name, to.machine.name)) warnings.push_back(std::move(w));
-    ScaleInput in{from.machine.bore_m, to.machine.bore_m, cfg.op, process.metrics()};
-    in.throughput_exponent = exponent_;
-    in.gap_from_m = 0.5 * (from.machine.bore_m - from.machine.screw_diameter_m);
-    in.gap_to_m = 0.5 * (to.machine.bore_m - to.machine.screw_diameter_m);
-    const MachineLimits limits = load_machine_limits(target.config.machine);
-    if (limits.speed_min_rpm) in.speed_min_rev_s = *limits.speed_min_rpm / 60.0;
-    if (limits.speed_max_rpm) in.speed_max_rev_s = *limits.speed_max_rpm / 60.0;
+    const ScaleInput in = scale_input(cfg, process, from, to, target);
 
     TargetRuns runs(target, to);
-    std::vector<Proposal> proposals;
-    for (const ScaleRule rule : all_scale_rules()) {
-      try {
-        proposals.push_back(propose(rule, in, runs.metrics()));
-      } catch (const std::runtime_error& e) {
-        warnings.push_back(fmt::format("rule {} left out: {}", rule_name(rule), e.what()));
-        continue;
-      }
-      spdlog::info("{}: {:.4g} rpm, {:.4g} kg/h", rule_name(rule), proposals.back().op.speed_rev_s * 60.0,
-                   proposals.back().op.feed_kg_s * 3600.0);
-    }
+    const std::vector<Proposal> proposals = propose_by_every_rule(in, runs, warnings);
     std::vector<ScaleupColumn> columns{{"process", &process, nullptr}};
     for (const auto& p : proposals) columns.push_back({rule_name(p.rule), &runs.at(p.op), &p});
-    std::vector<FamilyPoint> family;
-    for (const double x : family_exponents()) {
-      ScaleInput at_x = in;
-      at_x.throughput_exponent = x;
-      family.push_back({x, &runs.at(propose(ScaleRule::throughput_power_law, at_x, runs.metrics()).op)});
-    }
+    const std::vector<FamilyPoint> family = power_law_family(in, runs);
     ScaleupStatements statements{warnings, oned::statements(bounds), std::nullopt};
     if (error_spread_)
       statements.spread = spread_of_equal_sme(proposals, {cfg, from, to, target, in}, statements.warnings);
-    for (const auto& w : statements.warnings) spdlog::warn("{}", w);
-    log_error_bounds(bounds);
-    if (statements.spread) spdlog::info("{}", spread_statement(*statements.spread));
+    log_statements(statements, bounds);
+    write_run_folder(ctx, files, cfg, columns, family, target, statements);
+    return 0;
+  }
 
+ private:
+  // The files the scale-up reads besides the process's screw configuration.
+  struct ScaleupFiles {
+    std::filesystem::path from_library, to_library;
+    std::optional<std::filesystem::path> screw_to;  // none: the target screw is derived
+  };
+
+  // The process's screw configuration with the operating point and cells of the options.
+  oned::ScrewConfig process_config() const {
+    oned::ScrewConfig cfg = oned::scaleup_process_config(oned::load_screw_config(config::resolve(screw_, "screws")));
+    if (feed_kg_h_) cfg.op.feed_kg_s = *feed_kg_h_ / 3600.0;
+    if (speed_rpm_) cfg.op.speed_rev_s = *speed_rpm_ / 60.0;
+    if (cell_mm_) cfg.numerics.cell_length_m = *cell_mm_ * 1e-3;
+    return cfg;
+  }
+
+  ScaleupFiles resolve_files(const oned::ScrewConfig& cfg) const {
+    ScaleupFiles files;
+    files.from_library = !from_.empty() || !cfg.library.empty()
+                             ? oned::library_path(cfg, from_)
+                             : oned::library_or_shipped("", cfg.machine, "--library-from");
+    if (!screw_to_.empty()) files.screw_to = config::resolve(screw_to_, "screws");
+    const std::string to_machine = files.screw_to ? oned::load_screw_config(*files.screw_to).machine : "micro27";
+    files.to_library = oned::library_or_shipped(to_, to_machine, "--library-to");
+    return files;
+  }
+
+  // The given target screw, with the cells of --cell-mm, or the one derived from the process's.
+  oned::TargetScrew target_screw(const ScaleupFiles& files, const oned::ScrewConfig& cfg,
+                                 const oned::ElementLibrary& from, const oned::ElementLibrary& to) const {
+    if (!files.screw_to) return oned::derive_target_screw(cfg, from, to);
+    oned::TargetScrew target = oned::given_target_screw(*files.screw_to, cfg, to);
+    if (cell_mm_) {
+      target.config.numerics.cell_length_m = *cell_mm_ * 1e-3;
+      target.document["numerics"]["cell_length_mm"] = *cell_mm_;
+    }
+    return target;
+  }
+
+  // What the rules solve from: the two machines' bores and gaps, the process and the target's speed range.
+  oned::ScaleInput scale_input(const oned::ScrewConfig& cfg, const oned::ProcessRun& process,
+                               const oned::ElementLibrary& from, const oned::ElementLibrary& to,
+                               const oned::TargetScrew& target) const {
+    oned::ScaleInput in{from.machine.bore_m, to.machine.bore_m, cfg.op, process.metrics()};
+    in.throughput_exponent = exponent_;
+    in.gap_from_m = 0.5 * (from.machine.bore_m - from.machine.screw_diameter_m);
+    in.gap_to_m = 0.5 * (to.machine.bore_m - to.machine.screw_diameter_m);
+    const oned::MachineLimits limits = oned::load_machine_limits(target.config.machine);
+    if (limits.speed_min_rpm) in.speed_min_rev_s = *limits.speed_min_rpm / 60.0;
+    if (limits.speed_max_rpm) in.speed_max_rev_s = *limits.speed_max_rpm / 60.0;
+    return in;
+  }
+
+  // A rule without an answer is left out with a warning.
+  static std::vector<oned::Proposal> propose_by_every_rule(const oned::ScaleInput& in, oned::TargetRuns& runs,
+                                                           std::vector<std::string>& warnings) {
+    std::vector<oned::Proposal> proposals;
+    for (const oned::ScaleRule rule : oned::all_scale_rules()) {
+      try {
+        proposals.push_back(oned::propose(rule, in, runs.metrics()));
+      } catch (const std::runtime_error& e) {
+        warnings.push_back(fmt::format("rule {} left out: {}", oned::rule_name(rule), e.what()));
+        continue;
+      }
+      spdlog::info("{}: {:.4g} rpm, {:.4g} kg/h", oned::rule_name(rule), proposals.back().op.speed_rev_s * 60.0,
+                   proposals.back().op.feed_kg_s * 3600.0);
+    }
+    return proposals;
+  }
+
+  // throughput_power_law at each exponent of the plotted family.
+  static std::vector<oned::FamilyPoint> power_law_family(const oned::ScaleInput& in, oned::TargetRuns& runs) {
+    std::vector<oned::FamilyPoint> family;
+    for (const double x : oned::family_exponents()) {
+      oned::ScaleInput at_x = in;
+      at_x.throughput_exponent = x;
+      family.push_back({x, &runs.at(oned::propose(oned::ScaleRule::throughput_power_law, at_x, runs.metrics()).op)});
+    }
+    return family;
+  }
+
+  static void log_statements(const oned::ScaleupStatements& statements, const std::vector<oned::ErrorBound>& bounds) {
+    for (const auto& w : statements.warnings) spdlog::warn("{}", w);
+    oned::log_error_bounds(bounds);
+    if (statements.spread) spdlog::info("{}", oned::spread_statement(*statements.spread));
+  }
+
+  void write_run_folder(const Context& ctx, const ScaleupFiles& files, const oned::ScrewConfig& cfg,
+                        const std::vector<oned::ScaleupColumn>& columns, const std::vector<oned::FamilyPoint>& family,
+                        const oned::TargetScrew& target, const oned::ScaleupStatements& statements) const {
     RunFolder folder(output_.empty() ? default_output_dir("scaleup", cfg.name) : std::filesystem::path(output_),
                      "scaleup", ctx.command_line);
-    write_scaleup(folder, columns, target, statements, ctx.command_line);
-    write_tradeoff(folder, columns, family);
+    oned::write_scaleup(folder, columns, target, statements, ctx.command_line);
+    oned::write_tradeoff(folder, columns, family);
     folder.finish({{"screw_config", cfg.file.string()},
-                   {"library_from", from_path.string()},
-                   {"library_to", to_path.string()},
-                   {"screw_to", screw_to ? nlohmann::json(screw_to->string()) : nlohmann::json("derived")},
+                   {"library_from", files.from_library.string()},
+                   {"library_to", files.to_library.string()},
+                   {"screw_to", files.screw_to ? nlohmann::json(files.screw_to->string()) : nlohmann::json("derived")},
                    {"feed_kg_h", cfg.op.feed_kg_s * 3600.0},
                    {"speed_rpm", cfg.op.speed_rev_s * 60.0},
                    {"throughput_exponent", exponent_},
                    {"error_spread", error_spread_},
                    {"cell_length_mm", cfg.numerics.cell_length_m * 1e3}},
-                  scaleup_json(columns, target, statements));
-    if (!ctx.quiet) std::fputs(side_by_side(columns).terminal().c_str(), stdout);
+                  oned::scaleup_json(columns, target, statements));
+    if (!ctx.quiet) std::fputs(oned::side_by_side(columns).terminal().c_str(), stdout);
     spdlog::info("wrote {}", folder.dir().string());
-    return 0;
   }
 
- private:
   // equal_sme's speed re-solved with the coefficients at -/+ their errors; nothing (and a warning) where the rule
   // was left out or a moved library has no answer.
   static std::optional<oned::SpeedSpread> spread_of_equal_sme(const std::vector<oned::Proposal>& proposals,
