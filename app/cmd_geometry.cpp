@@ -46,17 +46,7 @@ class GeometryCommand : public Command {
 
   int run(const Context& ctx) override {
     const auto g = geometry::ElementGeometry::load(element_);
-    const auto d = g.derived();
-    const double deg = 180.0 / std::numbers::pi;
-    const nlohmann::json q = {{"A_free_mm2", d.free_area * 1e6},
-                              {"V_free_mm3", d.free_volume * 1e9},
-                              {"length_mm", d.length * 1e3},
-                              {"period_mm", d.period * 1e3},
-                              {"tip_angle_deg", d.tip_angle * deg},
-                              {"channel_depth_mm", d.channel_depth * 1e3},
-                              {"screw_barrel_clearance_mm", g.screw_barrel_clearance() * 1e3},
-                              {"screw_screw_clearance_mm", g.screw_screw_clearance() * 1e3},
-                              {"smallest_screw_gap_3d_mm", geometry::smallest_screw_gap(g) * 1e3}};
+    const nlohmann::json q = derived_quantities(g);
     if (!(std::abs(z_mm_) < 1e6)) throw InputError(fmt::format("--z-mm {}: expected a finite position", z_mm_));
 
     const std::string stem = std::filesystem::path(element_).stem().string();
@@ -64,12 +54,46 @@ class GeometryCommand : public Command {
                                      : std::filesystem::path(output_),
                      "geometry", ctx.command_line);
     // The screws run clockwise seen from +z (screw_wall.hpp), so the running sense is a negative turn.
-    const double turn = -angle_deg_ / deg, z = 1e-3 * z_mm_;
+    const double turn = -angle_deg_ / kDeg;
+    const auto plot = write_section(folder, g, turn);
+    write_surfaces(folder, g, turn);
+    folder.write_json("geometry.json", q);
+    folder.finish({{"element", element_}, {"angle_deg", angle_deg_}, {"z_mm", z_mm_}}, q);
+
+    if (json_) {
+      std::cout << q.dump() << "\n";
+      return 0;
+    }
+    print_quantities(g, q);
+    if (!plot.rendered) spdlog::warn("section.png not rendered: {}", plot.message);
+    spdlog::info("wrote {}", folder.dir().string());
+    return 0;
+  }
+
+ private:
+  static constexpr double kDeg = 180.0 / std::numbers::pi;
+
+  static nlohmann::json derived_quantities(const geometry::ElementGeometry& g) {
+    const auto d = g.derived();
+    return {{"A_free_mm2", d.free_area * 1e6},
+            {"V_free_mm3", d.free_volume * 1e9},
+            {"length_mm", d.length * 1e3},
+            {"period_mm", d.period * 1e3},
+            {"tip_angle_deg", d.tip_angle * kDeg},
+            {"channel_depth_mm", d.channel_depth * 1e3},
+            {"screw_barrel_clearance_mm", g.screw_barrel_clearance() * 1e3},
+            {"screw_screw_clearance_mm", g.screw_screw_clearance() * 1e3},
+            {"smallest_screw_gap_3d_mm", geometry::smallest_screw_gap(g) * 1e3}};
+  }
+
+  // The cross-section at --z-mm: the outlines' CSV files and section.png.
+  PlotResult write_section(RunFolder& folder, const geometry::ElementGeometry& g, double turn) const {
+    const double z = 1e-3 * z_mm_;
     const auto walls = g.walls(0.0, 0.0);
     folder.write_text("barrel.csv", outline_csv(g.bore().outline(720)));
     folder.write_text("screw1.csv", outline_csv(geometry::section_outline(*walls.screw1, z, turn, 90)));
     folder.write_text("screw2.csv", outline_csv(geometry::section_outline(*walls.screw2, z, turn, 90)));
-    const auto plot = render_plot(
+    return render_plot(
         folder, "section",
         fmt::format("set datafile separator ','\nset size ratio -1\nset key off\n"
                     "set title '{} {} at z = {:g} mm, screws turned by {:g} deg'\n"
@@ -81,6 +105,10 @@ class GeometryCommand : public Command {
                     "'screw1.csv' skip 1 with lines lc rgb 'black' lw 1.5, "
                     "'screw2.csv' skip 1 with lines lc rgb 'black' lw 1.5\n",
                     g.machine().name, g.element().name, z_mm_, angle_deg_));
+  }
+
+  // The element's surface for ParaView (surface.vtk) and each part's STL.
+  void write_surfaces(RunFolder& folder, const geometry::ElementGeometry& g, double turn) const {
     const auto surface = geometry::element_surface(g, turn);
     folder.write_text("surface.vtk", geometry::to_vtk(surface, fmt::format("tsesim {} {} surface [m]; part 0 barrel, "
                                                                            "1 screw 1, 2 screw 2",
@@ -91,31 +119,24 @@ class GeometryCommand : public Command {
                         geometry::to_stl(geometry::surface_parts(surface, {part}),
                                          fmt::format("tsesim {} {} {} [m], screws at {:g} deg", g.machine().name,
                                                      g.element().name, part_names[part], angle_deg_)));
-    folder.write_json("geometry.json", q);
-    folder.finish({{"element", element_}, {"angle_deg", angle_deg_}, {"z_mm", z_mm_}}, q);
-
-    if (json_) {
-      std::cout << q.dump() << "\n";
-      return 0;
-    }
-    std::printf("%s %s (%s)\n", g.machine().name.c_str(), g.element().name.c_str(), element_.c_str());
-    std::printf("  A_free            %12.4f mm2\n", d.free_area * 1e6);
-    std::printf("  V_free            %12.3f mm3\n", d.free_volume * 1e9);
-    std::printf("  length            %12.4f mm\n", d.length * 1e3);
-    std::printf("  axial period      %12.4f mm\n", d.period * 1e3);
-    std::printf("  tip angle         %12.4f deg\n", d.tip_angle * deg);
-    std::printf("  channel depth     %12.4f mm\n", d.channel_depth * 1e3);
-    std::printf("  screw-barrel gap  %12.4f mm\n", g.screw_barrel_clearance() * 1e3);
-    std::printf("  screw-screw gap   %12.4f mm (in the cross-section)\n", g.screw_screw_clearance() * 1e3);
-    std::printf("  smallest 3-D gap  %12.4f mm (between the screws, sampled)\n",
-                q["smallest_screw_gap_3d_mm"].get<double>());
-    std::fflush(stdout);
-    if (!plot.rendered) spdlog::warn("section.png not rendered: {}", plot.message);
-    spdlog::info("wrote {}", folder.dir().string());
-    return 0;
   }
 
- private:
+  // The derived quantities as a table.
+  void print_quantities(const geometry::ElementGeometry& g, const nlohmann::json& q) const {
+    const auto at = [&q](const char* key) { return q[key].get<double>(); };
+    std::printf("%s %s (%s)\n", g.machine().name.c_str(), g.element().name.c_str(), element_.c_str());
+    std::printf("  A_free            %12.4f mm2\n", at("A_free_mm2"));
+    std::printf("  V_free            %12.3f mm3\n", at("V_free_mm3"));
+    std::printf("  length            %12.4f mm\n", at("length_mm"));
+    std::printf("  axial period      %12.4f mm\n", at("period_mm"));
+    std::printf("  tip angle         %12.4f deg\n", at("tip_angle_deg"));
+    std::printf("  channel depth     %12.4f mm\n", at("channel_depth_mm"));
+    std::printf("  screw-barrel gap  %12.4f mm\n", at("screw_barrel_clearance_mm"));
+    std::printf("  screw-screw gap   %12.4f mm (in the cross-section)\n", at("screw_screw_clearance_mm"));
+    std::printf("  smallest 3-D gap  %12.4f mm (between the screws, sampled)\n", at("smallest_screw_gap_3d_mm"));
+    std::fflush(stdout);
+  }
+
   std::string element_, output_;
   bool json_ = false;
   double angle_deg_ = 0.0, z_mm_ = 0.0;
