@@ -21,7 +21,10 @@ ThesisStart thesis_start(const std::string& id) {
   return {1400.0, 1.2, false};
 }
 
-ElementScene make_element_scene(const geometry::ElementGeometry& g, const ElementRunOptions& o) {
+namespace {
+
+// The periodic cell: the element's period or the asked length, a whole number of periods and of spacings.
+ElementScene element_cell(const geometry::ElementGeometry& g, const ElementRunOptions& o) {
   const auto d = g.derived();
   const double h = o.h_over_dx * o.dx;
   const double L = o.cell_length > 0 ? o.cell_length : d.period;
@@ -34,22 +37,36 @@ ElementScene make_element_scene(const geometry::ElementGeometry& g, const Elemen
   if (static_cast<double>(nz) * o.dx < 6.0 * h)
     throw InputError(fmt::format("cell length {:.6g} mm holds less than three kernel supports at dx = {:.6g} mm", L * 1e3,
                                  o.dx * 1e3));
-
   ElementScene sc;
   sc.cell_length = L;
   sc.dx = L / static_cast<double>(nz);
   sc.free_area = d.free_area;
-  // The wall terms need exact distances within the kernel support only (1 % margin); farther out a lower bound with
-  // the right sign is enough, and it skips the helical minimisation that dominates the run time.
+  return sc;
+}
+
+// The walls of the screws turning at `speed_rps`. The wall terms need exact distances within the kernel support only
+// (1 % margin); farther out a lower bound with the right sign is enough, and it skips the helical minimisation that
+// dominates the run time.
+geometry::ElementWalls element_walls(const geometry::ElementGeometry& g, const ElementRunOptions& o, double speed_rps,
+                                     double dx) {
+  return g.walls(speed_rps, 1.01 * 2.0 * o.h_over_dx * dx, o.wall_table_spacing_over_dx * dx);
+}
+
+void set_box_and_walls(const geometry::ElementGeometry& g, const ElementRunOptions& o, ElementScene& sc) {
   Setup& s = sc.setup;
   const auto fb = g.fluid_box();
   s.box.lo = {fb.lo.x(), fb.lo.y(), 0.0};
-  s.box.hi = {fb.hi.x(), fb.hi.y(), L};
+  s.box.hi = {fb.hi.x(), fb.hi.y(), sc.cell_length};
   s.box.periodic = {false, false, true};
   // Before the wall tables, which at a spacing too fine for the memory would exhaust it first.
   check_lattice_size(s.box, sc.dx);
-  sc.walls = g.walls(o.speed_rps, 1.01 * 2.0 * o.h_over_dx * sc.dx, o.wall_table_spacing_over_dx * sc.dx);
+  sc.walls = element_walls(g, o, o.speed_rps, sc.dx);
   s.walls = sc.walls.all();
+}
+
+// The fluid, with p_bg from Table 3.2 where the options leave it open; returns ρ_init/ρ0 of the start likewise.
+double set_fluid(const geometry::ElementGeometry& g, const ElementRunOptions& o, ElementScene& sc) {
+  Setup& s = sc.setup;
   s.fluid.density = o.density;
   s.fluid.viscosity = o.viscosity;
   s.fluid.sound_speed = o.sound_speed;
@@ -60,8 +77,12 @@ ElementScene make_element_scene(const geometry::ElementGeometry& g, const Elemen
     throw InputError("hold_free_volume: a plain-lattice start only; the dense start (initial density ratio > 0) already "
                      "carries the free volume's mass");
   sc.start_from_table = thesis.from_table && (o.background_pressure < 0 || o.initial_density_ratio < 0);
+  return ratio;
+}
+
+void set_numerics(const geometry::ElementGeometry& g, const ElementRunOptions& o, double dx, Setup& s) {
   s.numerics.kernel = o.kernel;
-  s.numerics.dx = sc.dx;
+  s.numerics.dx = dx;
   s.numerics.h_over_dx = o.h_over_dx;
   s.numerics.dt_factor = o.dt_factor;
   s.numerics.fixed_dt = o.fixed_dt;
@@ -73,8 +94,16 @@ ElementScene make_element_scene(const geometry::ElementGeometry& g, const Elemen
   s.numerics.neighbour_skin_over_h = o.neighbour_skin_over_h;
   s.guard.max_density_deviation = o.max_density_deviation;
   s.body_force = {0.0, 0.0, -o.fz};
-  if (ratio > 0.0) {
-    auto start = fill_dense_start(s.box, s.walls, d.free_area * L, sc.dx, o.density, ratio);
+}
+
+}  // namespace
+
+void fill_element_scene(const geometry::ElementGeometry& g, const ElementRunOptions& o, double density_ratio,
+                        ElementScene& sc) {
+  Setup& s = sc.setup;
+  if (density_ratio > 0.0) {
+    auto start = fill_dense_start(s.box, s.walls, g.derived().free_area * sc.cell_length, sc.dx, o.density,
+                                  density_ratio);
     s.particles = std::move(start.particles);
     sc.initial_density_ratio = start.initial_density / o.density;
     sc.initial_spacing = start.spacing;
@@ -95,15 +124,26 @@ ElementScene make_element_scene(const geometry::ElementGeometry& g, const Elemen
     sc.initial_wall_distance = 0.0;
   }
   if (s.particles.size() == 0) throw InputError("the element's fluid domain holds no particle at this spacing");
-  if (o.packing_steps > 0) {
-    Setup still = s;
-    still.walls = g.walls(0.0, 1.01 * 2.0 * o.h_over_dx * sc.dx, o.wall_table_spacing_over_dx * sc.dx).all();
-    still.guard.max_density_deviation = 1.0;  // packing holds ρ0; only a particle inside a wall may stop it
-    s.particles = pack_particles(std::move(still), {o.packing_steps, o.packing_pressure, 0.95});
-  }
+}
+
+void pack_element_scene(const geometry::ElementGeometry& g, const ElementRunOptions& o, ElementScene& sc) {
+  if (o.packing_steps <= 0) return;
+  Setup still = sc.setup;
+  still.walls = element_walls(g, o, 0.0, sc.dx).all();
+  still.guard.max_density_deviation = 1.0;  // packing holds ρ0; only a particle inside a wall may stop it
+  sc.setup.particles = pack_particles(std::move(still), {o.packing_steps, o.packing_pressure, 0.95});
+}
+
+ElementScene make_element_scene(const geometry::ElementGeometry& g, const ElementRunOptions& o) {
+  ElementScene sc = element_cell(g, o);
+  set_box_and_walls(g, o, sc);
+  const double ratio = set_fluid(g, o, sc);
+  set_numerics(g, o, sc.dx, sc.setup);
+  fill_element_scene(g, o, ratio, sc);
+  pack_element_scene(g, o, sc);
   if (o.hold_free_volume) {
-    sc.initial_density_ratio = hold_lattice_volume(s, d.free_area * L);
-    s.guard.max_density_deviation += std::abs(sc.initial_density_ratio - 1.0);
+    sc.initial_density_ratio = hold_lattice_volume(sc.setup, g.derived().free_area * sc.cell_length);
+    sc.setup.guard.max_density_deviation += std::abs(sc.initial_density_ratio - 1.0);
   }
   return sc;
 }

@@ -82,4 +82,12 @@ struct ElementScene {
 // is not a whole number of element periods).
 ElementScene make_element_scene(const geometry::ElementGeometry& g, const ElementRunOptions& o);
 
+// The stages of make_element_scene that place the particles, on a scene whose cell, walls and fluid are set.
+// Fill: the start lattice, dense at `density_ratio` ρ0 (dense_start.hpp) or, at 0, plain at dx; throws InputError where
+// the fluid domain holds no particle.
+void fill_element_scene(const geometry::ElementGeometry& g, const ElementRunOptions& o, double density_ratio,
+                        ElementScene& sc);
+// Packing: o.packing_steps steps of the start against the walls standing still (particle_packing.hpp); none at 0.
+void pack_element_scene(const geometry::ElementGeometry& g, const ElementRunOptions& o, ElementScene& sc);
+
 }  // namespace tsesim::sph

@@ -15,17 +15,14 @@
 #include "sph/scene/element_run.hpp"
 #include "sph/scene/element_run_checkpoint.hpp"
 #include "sph/scene/element_scene.hpp"
+#include "support/wide_element.hpp"
 
 namespace tsesim::sph {
 namespace {
 
 namespace fs = std::filesystem;
 
-const geometry::ElementGeometry& wide_c15() {
-  static const auto g =
-      geometry::ElementGeometry::load(std::string(TSESIM_SOURCE_DIR) + "/tests/sph/data/wide_C15.json");
-  return g;
-}
+using tsesim::testing::wide_c15;
 
 // A mixing run of the wide C15 over its whole length, short enough for a test: tracers set at 0.002 rev (about
 // 100 steps), segregation sampled every 0.00025 rev, snapshots at N = 0 and 0.0015.

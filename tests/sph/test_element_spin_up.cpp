@@ -10,22 +10,14 @@
 #include "sph/scene/element_report.hpp"
 #include "sph/scene/element_run.hpp"
 #include "sph/scene/element_scene.hpp"
+#include "support/wide_element.hpp"
 
 namespace tsesim::sph {
 namespace {
 
-const geometry::ElementGeometry& wide_c15() {
-  static const auto g =
-      geometry::ElementGeometry::load(std::string(TSESIM_SOURCE_DIR) + "/tests/sph/data/wide_C15.json");
-  return g;
-}
+using tsesim::testing::wide_c15;
 
-ElementRunOptions options() {
-  ElementRunOptions o;
-  o.dx = 0.5e-3;
-  o.packing_steps = 100;
-  return o;
-}
+ElementRunOptions options() { return tsesim::testing::coarse_wide_run(100); }
 
 // Clocks shrunk to a test's steps: a spin-up of about 20 steps, windows of a few steps, no τ minimum.
 ElementRunControl control() {
