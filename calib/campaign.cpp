@@ -177,6 +177,132 @@ std::vector<PlanPoint> plan_points(const ElementCampaign& c) {
   return pts;
 }
 
+
+// The forces as a log line lists them: "0, 20, 40".
+std::string list_fz(const std::vector<double>& fz) {
+  std::string out;
+  for (double f : fz) out += fmt::format("{}{:g}", out.empty() ? "" : ", ", f);
+  return out;
+}
+
+std::vector<double> fz_of(const std::vector<PointResult>& points) {
+  std::vector<double> fz;
+  for (const auto& p : points) fz.push_back(p.fz);
+  return fz;
+}
+
+// The force of a planned point, to three digits, so that a replayed plan asks for the cached runs' forces again.
+double fz_for(const ElementTask& t, double dp_star) { return round_significant(dp_star / t.dp_star_per_fz, 3); }
+
+// The cached runs of other forces of element `index` (any plan's), appended to `found`.
+void find_cached_runs(std::size_t index, const ElementTask& t, const RunCache& cache, const PointRunner& runner,
+                      nlohmann::json& found) {
+  std::vector<RunCache::Entry> entries;
+  try {
+    entries = cache.find_other_forces(runner.inputs(index, 0.0, false));
+  } catch (const std::exception&) {
+    return;  // a set-up that fails fails again in the first round, with its message
+  }
+  std::vector<double> fz;
+  for (auto& e : entries) {
+    PointResult r;
+    r.fz = e.fz;
+    r.inputs = std::move(e.inputs);
+    r.summary = std::move(e.summary);
+    r.file = e.file;
+    r.cached = true;
+    found.push_back(to_json(index, r));
+    fz.push_back(e.fz);
+  }
+  if (!entries.empty())
+    spdlog::info("{}: {} cached run(s) of other forces: f_z = {} m/s2", t.name, entries.size(), list_fz(fz));
+}
+
+// Every finished run of the same element and settings counts, whatever plan asked for it. Rank 0 reads the cache
+// before any rank can add to it, and all ranks start from its list, so that their plans agree.
+std::vector<std::vector<PointResult>> cached_runs(std::span<const ElementTask> tasks, const RunCache& cache,
+                                                  const PointRunner& runner, const RankLayout& ranks) {
+  nlohmann::json found = nlohmann::json::array();
+  if (ranks.rank == 0)
+    for (std::size_t t = 0; t < tasks.size(); ++t) find_cached_runs(t, tasks[t], cache, runner, found);
+  std::vector<std::vector<PointResult>> cached(tasks.size());
+  for (const auto& j : nlohmann::json::parse(ranks.allgather(ranks.rank == 0 ? found.dump() : "[]").at(0)))
+    cached.at(j.at("index").get<std::size_t>()).push_back(from_json(j));
+  return cached;
+}
+
+// What a campaign keeps of an element between rounds besides its result.
+struct ElementState {
+  bool open = true;                 // plans more points
+  bool seeded = false;              // its first point the cache lacks has come, and the cached runs with it
+  std::vector<PointResult> cached;  // of other forces, as the cache held them at the start
+};
+
+// The next step of an element's plan. The plan first replays itself through the cache, point by point as it ran, so
+// that an interrupted campaign plans what the uninterrupted one planned; at the element's first point the cache
+// lacks, the cached runs of other forces join its points and the element plans from them all.
+PlanStep plan_element(const ElementTask& t, const PlanRule& rule, ElementState& state, ElementCampaign& c, bool log) {
+  PlanRule own = rule;
+  if (t.points > 0) own.points = t.points;
+  if (t.extra_points >= 0) own.extra_points = t.extra_points;
+  const PlanStep step = plan_next(plan_points(c), t.neutral, t.conductance, own);
+  if (state.seeded || step.dp_star.empty()) return step;
+  std::vector<double> round;
+  for (double dp : step.dp_star) round.push_back(fz_for(t, dp));
+  const bool lacks = std::any_of(round.begin(), round.end(), [&](double fz) {
+    return std::none_of(state.cached.begin(), state.cached.end(), [&](const PointResult& e) { return e.fz == fz; });
+  });
+  if (!lacks) return step;
+  state.seeded = true;
+  const auto seeds = seeds_for(state.cached, c.points, round);
+  if (seeds.empty()) return step;
+  if (log)
+    spdlog::info("{}: the plan goes on from {} cached run(s) of other forces: f_z = {} m/s2", t.name, seeds.size(),
+                 list_fz(fz_of(seeds)));
+  c.points.insert(c.points.end(), seeds.begin(), seeds.end());
+  return plan_next(plan_points(c), t.neutral, t.conductance, own);
+}
+
+// The requests of element `index` for the round, which closes it once its plan asks for no more; the first round
+// looks its mixing run up too, even when no point is missing.
+void request_points(std::size_t index, const ElementTask& t, const PlanStep& step, bool first, bool log,
+                    ElementState& state, std::vector<Request>& batch) {
+  if (step.dp_star.empty()) {
+    state.open = false;
+    if (log) spdlog::info("{}: {}", t.name, step.note);
+  } else {
+    std::vector<double> fz;
+    for (double dp : step.dp_star) {
+      batch.push_back({index, fz_for(t, dp), false});
+      fz.push_back(batch.back().fz);
+    }
+    if (log) spdlog::info("{}: {}: f_z = {} m/s2", t.name, step.note, list_fz(fz));
+  }
+  if (first) batch.push_back({index, 0.0, true});
+}
+
+// The round's results into the elements' campaigns. A failed element keeps the points of its last round that did
+// run, but plans no more.
+void record_round(std::span<const ElementTask> tasks, const std::vector<Request>& batch,
+                  const std::vector<PointResult>& results, std::vector<ElementCampaign>& out,
+                  std::vector<ElementState>& state) {
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    ElementCampaign& c = out[batch[i].task];
+    const PointResult& r = results[i];
+    if (r.mixing)
+      c.mixing = r;
+    else
+      c.points.push_back(r);
+    if (r.failure != Failure::none && c.ok()) {
+      c.failure = r.failure;
+      c.message = fmt::format("{}: {}", describe(tasks[batch[i].task], batch[i]), r.message);
+      state[batch[i].task].open = false;
+    }
+  }
+  for (auto& c : out)
+    if (!c.ok()) std::erase_if(c.points, [](const PointResult& r) { return r.summary.is_null(); });
+}
+
 }  // namespace
 
 double round_significant(double x, int digits) {
@@ -188,103 +314,25 @@ double round_significant(double x, int digits) {
 std::vector<ElementCampaign> run_campaign(std::span<const ElementTask> tasks, const PlanRule& rule,
                                           const RunCache& cache, const PointRunner& runner, const RankLayout& ranks) {
   std::vector<ElementCampaign> out(tasks.size());
-  std::vector<bool> open(tasks.size(), true), seeded(tasks.size(), false);
-  std::vector<std::vector<PointResult>> cached(tasks.size());
+  std::vector<ElementState> state(tasks.size());
+  {
+    auto cached = cached_runs(tasks, cache, runner, ranks);
+    for (std::size_t t = 0; t < tasks.size(); ++t) state[t].cached = std::move(cached[t]);
+  }
   std::vector<std::optional<double>> last(tasks.size());
-  // Every finished run of the same element and settings counts, whatever plan asked for it. Rank 0 reads the
-  // cache before any rank can add to it, and all ranks start from its list, so that their plans agree. The plan
-  // first replays itself through the cache, point by point as it ran, so that an interrupted campaign plans what
-  // the uninterrupted one planned; at an element's first point the cache lacks, the cached runs of other forces
-  // join its points and the element plans from them all.
-  nlohmann::json found = nlohmann::json::array();
-  if (ranks.rank == 0)
-    for (std::size_t t = 0; t < tasks.size(); ++t) {
-      std::vector<RunCache::Entry> entries;
-      try {
-        entries = cache.find_other_forces(runner.inputs(t, 0.0, false));
-      } catch (const std::exception&) {
-        continue;  // a set-up that fails fails again in the first round, with its message
-      }
-      std::string fzs;
-      for (auto& e : entries) {
-        PointResult r;
-        r.fz = e.fz;
-        r.inputs = std::move(e.inputs);
-        r.summary = std::move(e.summary);
-        r.file = e.file;
-        r.cached = true;
-        found.push_back(to_json(t, r));
-        fzs += fmt::format("{}{:g}", fzs.empty() ? "" : ", ", e.fz);
-      }
-      if (!entries.empty())
-        spdlog::info("{}: {} cached run(s) of other forces: f_z = {} m/s2", tasks[t].name, entries.size(), fzs);
-    }
-  for (const auto& j : nlohmann::json::parse(ranks.allgather(ranks.rank == 0 ? found.dump() : "[]").at(0)))
-    cached.at(j.at("index").get<std::size_t>()).push_back(from_json(j));
   CampaignProgress progress(tasks.size());
+  const bool log = ranks.rank == 0;
   for (bool first = true;; first = false) {
     std::vector<Request> batch;
     for (std::size_t t = 0; t < tasks.size(); ++t) {
-      if (!open[t]) continue;
-      PlanRule own = rule;
-      if (tasks[t].points > 0) own.points = tasks[t].points;
-      if (tasks[t].extra_points >= 0) own.extra_points = tasks[t].extra_points;
-      PlanStep step = plan_next(plan_points(out[t]), tasks[t].neutral, tasks[t].conductance, own);
-      if (!seeded[t] && !step.dp_star.empty()) {
-        std::vector<double> round;
-        for (double dp : step.dp_star) round.push_back(round_significant(dp / tasks[t].dp_star_per_fz, 3));
-        const bool lacks = std::any_of(round.begin(), round.end(), [&](double fz) {
-          return std::none_of(cached[t].begin(), cached[t].end(), [&](const PointResult& e) { return e.fz == fz; });
-        });
-        if (lacks) {
-          seeded[t] = true;
-          const auto seeds = seeds_for(cached[t], out[t].points, round);
-          if (!seeds.empty()) {
-            std::string fzs;
-            for (const auto& e : seeds) fzs += fmt::format("{}{:g}", fzs.empty() ? "" : ", ", e.fz);
-            if (ranks.rank == 0)
-              spdlog::info("{}: the plan goes on from {} cached run(s) of other forces: f_z = {} m/s2", tasks[t].name,
-                           seeds.size(), fzs);
-            out[t].points.insert(out[t].points.end(), seeds.begin(), seeds.end());
-            step = plan_next(plan_points(out[t]), tasks[t].neutral, tasks[t].conductance, own);
-          }
-        }
-      }
+      if (!state[t].open) continue;
+      const PlanStep step = plan_element(tasks[t], rule, state[t], out[t], log);
       out[t].plan_note = step.note;
-      const bool mixing_counted = first && tasks[t].run_mixing;
-      progress.plan(t, step.dp_star.size() + (mixing_counted ? 1 : 0));
-      if (step.dp_star.empty()) {
-        open[t] = false;
-        if (ranks.rank == 0) spdlog::info("{}: {}", tasks[t].name, step.note);
-        if (first) batch.push_back({t, 0.0, true});  // the mixing run, looked up even when no point is missing
-        continue;
-      }
-      std::string fzs;
-      for (double dp : step.dp_star) {
-        batch.push_back({t, round_significant(dp / tasks[t].dp_star_per_fz, 3), false});
-        fzs += fmt::format("{}{:g}", fzs.empty() ? "" : ", ", batch.back().fz);
-      }
-      if (ranks.rank == 0) spdlog::info("{}: {}: f_z = {} m/s2", tasks[t].name, step.note, fzs);
-      if (first) batch.push_back({t, 0.0, true});
+      progress.plan(t, step.dp_star.size() + (first && tasks[t].run_mixing ? 1 : 0));
+      request_points(t, tasks[t], step, first, log, state[t], batch);
     }
     if (batch.empty()) break;
-    const auto results = run_round(tasks, batch, cache, runner, ranks, last, progress);
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      ElementCampaign& c = out[batch[i].task];
-      const PointResult& r = results[i];
-      if (r.mixing)
-        c.mixing = r;
-      else
-        c.points.push_back(r);
-      if (r.failure != Failure::none && c.ok()) {
-        c.failure = r.failure;
-        c.message = fmt::format("{}: {}", describe(tasks[batch[i].task], batch[i]), r.message);
-        open[batch[i].task] = false;
-      }
-    }
-    // A failed element keeps the points of its last round that did run, but plans no more.
-    for (std::size_t t = 0; t < tasks.size(); ++t)
-      if (!out[t].ok()) std::erase_if(out[t].points, [](const PointResult& r) { return r.summary.is_null(); });
+    record_round(tasks, batch, run_round(tasks, batch, cache, runner, ranks, last, progress), out, state);
   }
   return out;
 }
