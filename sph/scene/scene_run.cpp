@@ -62,6 +62,105 @@ void require_finite_outputs(const Simulation& sim) {
                                        bad, sim.time(), sim.steps(), sim.dt()));
 }
 
+// Every how many steps the run writes its series, its particle frames and its checkpoints (0: none), and its steps.
+struct StepSchedule {
+  long total, series, frames, checkpoints;
+};
+
+StepSchedule step_schedule(const Scene& scene, double dt) {
+  // At least one step: a duration shorter than dt still runs, so that a completed run has moved.
+  return {std::max(1L, static_cast<long>(std::ceil(scene.duration / dt - 1e-9))), every(scene.output.interval, dt),
+          every(scene.output.vtk_interval, dt),
+          scene.output.checkpoint_interval > 0 ? every(scene.output.checkpoint_interval, dt) : 0};
+}
+
+// The series so far: a resumed run's from its folder, the solver set to its checkpoint; a fresh run's first row.
+std::string start_series(const Scene& scene, Simulation& sim, const std::filesystem::path& dir, bool resume,
+                         long total) {
+  if (!resume) {
+    require_finite_outputs(sim);
+    return header(scene.setup) + row(sim);
+  }
+  sim.load_checkpoint(dir / kCheckpointFile);
+  std::string series = read_text(dir / kTimeSeriesFile);
+  spdlog::info("resumed at t = {:.6g} s (step {} of {})", sim.time(), sim.steps(), total);
+  return series;
+}
+
+// What the run writes into its folder (nothing without one): particle frames and checkpoints as it goes, the series
+// and the frames' collection at its end.
+class SceneWriter {
+ public:
+  SceneWriter(RunFolder* folder, long frame_every) : folder_(folder), frame_every_(frame_every) {}
+
+  void frame(const Simulation& sim) const {
+    if (!folder_) return;
+    const std::string name = particles_frame_name(static_cast<std::size_t>(sim.steps() / frame_every_));
+    folder_->write_text(name, particle_vtp(sim.particles(), sim.time()));
+  }
+
+  void checkpoint(const Simulation& sim, const std::string& series) const {
+    if (!folder_) return;
+    sim.save_checkpoint(folder_->path(kCheckpointFile));
+    folder_->write_text(kTimeSeriesFile, series);
+  }
+
+  void finish(const Simulation& sim, const std::string& series, bool frames) const {
+    if (!folder_) return;
+    folder_->write_text(kTimeSeriesFile, series);
+    if (!frames) return;
+    std::vector<vtk::CollectionEntry> entries;
+    for (long s = 0; s <= sim.steps(); s += frame_every_) {
+      const auto frame = static_cast<std::size_t>(s / frame_every_);
+      entries.push_back({static_cast<double>(s) * sim.dt(), 0, "particles", particles_frame_name(frame)});
+    }
+    folder_->write_text("particles.pvd", vtk::pvd_text(entries));
+  }
+
+ private:
+  RunFolder* folder_;
+  long frame_every_;
+};
+
+// The wall time and rates of the steps of this process (a resumed run's since its resume).
+struct RunRates {
+  double seconds, particle_steps_per_s, pairs_per_s;
+};
+
+// `n`: the particles at the run's start.
+RunRates rates_since(const Simulation& sim, std::chrono::steady_clock::time_point t0, long steps0, double pairs0,
+                     std::size_t n) {
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double steps_done = static_cast<double>(sim.steps() - steps0);
+  const double psteps = seconds > 0 ? steps_done * static_cast<double>(n) / seconds : 0.0;
+  const double pairs = seconds > 0 ? (sim.pair_interactions() - pairs0) / seconds : 0.0;
+  spdlog::info("{:.3e} particle-steps/s, {:.3e} pair interactions/s", psteps, pairs);
+  return {seconds, psteps, pairs};
+}
+
+nlohmann::json scene_results(const Scene& scene, const Simulation& sim, std::size_t n, bool completed,
+                             const RunRates& rates) {
+  const Vec3 v = sim.mean_velocity();
+  nlohmann::json results = {{"completed", completed},
+                            {"particles", n},
+                            {"steps", sim.steps()},
+                            {"t_end_s", sim.time()},
+                            {"dt_s", sim.dt()},
+                            {"mean_velocity_m_s", {v.x(), v.y(), v.z()}},
+                            {"max_density_deviation", sim.max_density_deviation()},
+                            {"wall_seconds", rates.seconds},
+                            {"mpi_ranks", sim.ranks()},
+                            {"particle_steps_per_s", rates.particle_steps_per_s},
+                            {"pair_interactions_per_s", rates.pairs_per_s}};
+  nlohmann::json walls = nlohmann::json::array();
+  for (std::size_t w = 0; w < scene.setup.walls.size(); ++w) {
+    const Vec3& f = sim.wall_force(w);
+    walls.push_back({{"name", scene.setup.walls[w]->name()}, {"force_N", {f.x(), f.y(), f.z()}}, {"torque_Nm", sim.wall_torque(w)}});
+  }
+  results["walls"] = walls;
+  return results;
+}
+
 }  // namespace
 
 void require_feasible_run(const Scene& scene, const Simulation& sim) {
@@ -71,97 +170,44 @@ void require_feasible_run(const Scene& scene, const Simulation& sim) {
 RunOutcome run_scene(const Scene& scene, Simulation& sim, RunFolder* folder, const std::filesystem::path& dir,
                      const RunControl& control) {
   require_feasible_run(scene, sim);
-  // At least one step: a duration shorter than dt still runs, so that a completed run has moved.
-  const long total = std::max(1L, static_cast<long>(std::ceil(scene.duration / sim.dt() - 1e-9)));
-  const long k_out = every(scene.output.interval, sim.dt());
-  const long k_vtk = every(scene.output.vtk_interval, sim.dt());
-  const long k_ck = scene.output.checkpoint_interval > 0 ? every(scene.output.checkpoint_interval, sim.dt()) : 0;
-
-  std::string series;
-  if (control.resume) {
-    sim.load_checkpoint(dir / kCheckpointFile);
-    series = read_text(dir / kTimeSeriesFile);
-    spdlog::info("resumed at t = {:.6g} s (step {} of {})", sim.time(), sim.steps(), total);
-  } else {
-    require_finite_outputs(sim);
-    series = header(scene.setup) + row(sim);
-  }
+  const StepSchedule k = step_schedule(scene, sim.dt());
+  std::string series = start_series(scene, sim, dir, control.resume, k.total);
   const double pairs0 = sim.pair_interactions();
   const long steps0 = sim.steps();
   const std::size_t n = sim.particles().size();
+  const SceneWriter writer(folder, k.frames);
+  if (scene.output.vtk && !control.resume) writer.frame(sim);
 
-  const auto write_vtk = [&] {
-    if (!folder) return;
-    const std::string name = particles_frame_name(static_cast<std::size_t>(sim.steps() / k_vtk));
-    folder->write_text(name, particle_vtp(sim.particles(), sim.time()));
-  };
-  const auto checkpoint = [&] {
-    if (!folder) return;
-    sim.save_checkpoint(folder->path(kCheckpointFile));
-    folder->write_text(kTimeSeriesFile, series);
-  };
-  if (scene.output.vtk && !control.resume) write_vtk();
-
-  spdlog::info("{} particles, dt = {:.4g} s, {} steps to t = {:.6g} s", n, sim.dt(), total, scene.duration);
-  Progress progress("sph", static_cast<double>(total), "steps");
+  spdlog::info("{} particles, dt = {:.4g} s, {} steps to t = {:.6g} s", n, sim.dt(), k.total, scene.duration);
+  Progress progress("sph", static_cast<double>(k.total), "steps");
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome outcome;
   outcome.completed = true;
   // Mean velocity at the outputs of the run's last kSteadyTail, and the last one before it, for the steadiness check.
   std::vector<Vec3> tail{sim.mean_velocity()};
   const double tail_from = (1.0 - kSteadyTail) * scene.duration;
-  while (sim.steps() < total) {
+  while (sim.steps() < k.total) {
     if (sim.any_rank(control.stop && control.stop->load()) || sim.steps() == control.stop_at_step) {
-      checkpoint();
+      writer.checkpoint(sim, series);
       outcome.completed = false;
       break;
     }
     sim.step();
     const long s = sim.steps();
-    if (s % k_out == 0 || s == total) {
+    if (s % k.series == 0 || s == k.total) {
       require_finite_outputs(sim);
       series += row(sim);
       if (sim.time() <= tail_from) tail.clear();
       tail.push_back(sim.mean_velocity());
     }
-    if (scene.output.vtk && s % k_vtk == 0) write_vtk();
-    if (k_ck > 0 && s % k_ck == 0 && s < total) checkpoint();
+    if (scene.output.vtk && s % k.frames == 0) writer.frame(sim);
+    if (k.checkpoints > 0 && s % k.checkpoints == 0 && s < k.total) writer.checkpoint(sim, series);
     progress.update(static_cast<double>(s));
   }
   progress.finish();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double steps_done = static_cast<double>(sim.steps() - steps0);
-  const double psteps = seconds > 0 ? steps_done * static_cast<double>(n) / seconds : 0.0;
-  const double pairs = seconds > 0 ? (sim.pair_interactions() - pairs0) / seconds : 0.0;
-  spdlog::info("{:.3e} particle-steps/s, {:.3e} pair interactions/s", psteps, pairs);
-
-  if (folder) folder->write_text(kTimeSeriesFile, series);
-  if (folder && scene.output.vtk) {
-    std::vector<vtk::CollectionEntry> frames;
-    for (long s = 0; s <= sim.steps(); s += k_vtk) {
-      const auto frame = static_cast<std::size_t>(s / k_vtk);
-      frames.push_back({static_cast<double>(s) * sim.dt(), 0, "particles", particles_frame_name(frame)});
-    }
-    folder->write_text("particles.pvd", vtk::pvd_text(frames));
-  }
-  const Vec3 v = sim.mean_velocity();
-  outcome.results = {{"completed", outcome.completed},
-                     {"particles", n},
-                     {"steps", sim.steps()},
-                     {"t_end_s", sim.time()},
-                     {"dt_s", sim.dt()},
-                     {"mean_velocity_m_s", {v.x(), v.y(), v.z()}},
-                     {"max_density_deviation", sim.max_density_deviation()},
-                     {"wall_seconds", seconds},
-                     {"mpi_ranks", sim.ranks()},
-                     {"particle_steps_per_s", psteps},
-                     {"pair_interactions_per_s", pairs}};
-  nlohmann::json walls = nlohmann::json::array();
-  for (std::size_t w = 0; w < scene.setup.walls.size(); ++w) {
-    const Vec3& f = sim.wall_force(w);
-    walls.push_back({{"name", scene.setup.walls[w]->name()}, {"force_N", {f.x(), f.y(), f.z()}}, {"torque_Nm", sim.wall_torque(w)}});
-  }
-  outcome.results["walls"] = walls;
+  const RunRates rates = rates_since(sim, t0, steps0, pairs0, n);
+  writer.finish(sim, series, scene.output.vtk);
+  outcome.results = scene_results(scene, sim, n, outcome.completed, rates);
   const auto warnings = outcome.completed ? scene_warnings(sim, tail) : std::vector<std::string>{};
   for (const auto& w : warnings) spdlog::warn("{}", w);
   outcome.results["warnings"] = warnings;
