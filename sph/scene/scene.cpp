@@ -103,21 +103,21 @@ double fastest_wall_speed(const geometry::WallSet& walls, const Box& box) {
   return fastest;
 }
 
-}  // namespace
+// The fluid, numerics and guard objects: every numerical parameter, the preset's where the file leaves it open, into
+// the setup.
+struct SceneParameters {
+  Node numerics;
+  std::string preset;  // empty: none
+  ParameterValues values;
+};
 
-Scene load_scene(const std::filesystem::path& path, const SceneOverrides& overrides) {
-  const Node root = config::load(path);
-  root.allow("note");
-  Scene sc;
-  sc.file = path.string();
-  Setup& s = sc.setup;
-
+SceneParameters read_parameters(const Node& root, const SceneOverrides& overrides, Setup& s) {
   const Node fl = root.object("fluid");
   const Node nm = root.object("numerics");
   const auto guard = root.object_if("guard");
   const std::string preset_name = !overrides.preset.empty() ? overrides.preset : nm.string_or("preset", "");
   if (!overrides.preset.empty()) nm.allow("preset");
-  const ParameterValues values = scene_parameters(fl, nm, guard, preset_name, overrides.values);
+  ParameterValues values = scene_parameters(fl, nm, guard, preset_name, overrides.values);
   for (const auto& [key, v] : values)
     if (const auto& p = parameter(key); p.to_setup) p.to_setup(s, v);
   if (s.fluid.background_pressure < 0.0)
@@ -126,45 +126,54 @@ Scene load_scene(const std::filesystem::path& path, const SceneOverrides& overri
   fl.done();
   nm.done();
   if (guard) guard->done();
+  return {nm, preset_name, std::move(values)};
+}
 
+void read_box(const Node& root, Box& box) {
   const Node bx = root.object("box");
-  s.box.lo = vec3(bx, "lo_mm", kMm);
-  s.box.hi = vec3(bx, "hi_mm", kMm);
+  box.lo = vec3(bx, "lo_mm", kMm);
+  box.hi = vec3(bx, "hi_mm", kMm);
   for (int a = 0; a < 3; ++a)
-    if (!(s.box.hi[a] > s.box.lo[a])) bx.fail("hi_mm", fmt::format("expected hi > lo on axis {}", "xyz"[a]));
+    if (!(box.hi[a] > box.lo[a])) bx.fail("hi_mm", fmt::format("expected hi > lo on axis {}", "xyz"[a]));
   const std::string periodic = bx.string_or("periodic_axes", "");
   for (char c : periodic) {
     if (c < 'x' || c > 'z') bx.fail("periodic_axes", "expected a string of the letters x, y, z");
-    s.box.periodic[c - 'x'] = true;
+    box.periodic[c - 'x'] = true;
   }
   bx.done();
+}
 
-  for (const auto& w : root.objects("walls")) s.walls.push_back(load_wall(w, s.guard.max_mach * s.fluid.sound_speed));
-  s.body_force = vec3_or(root, "body_force_m_s2", 1.0);
-  if (const double over = values.at("shifting_over_tip_speed"); over > 0.0) {
-    if (nm.has("shifting_speed_m_s"))
-      nm.fail("shifting_over_tip_speed", "expected shifting_over_tip_speed or shifting_speed_m_s, not both");
-    const double fastest = fastest_wall_speed(s.walls, s.box);
-    if (!(fastest > 0.0))
-      nm.fail("shifting_over_tip_speed", fmt::format("{}: expected a moving wall to take the shifting speed from; no "
-                                                     "wall moves, so give shifting_speed_m_s",
-                                                     preset_name.empty() ? "shifting" : "preset " + preset_name));
-    s.numerics.shifting_speed = over * fastest;
-  }
+// Shifting given as a multiple of the fastest wall's speed.
+void set_shifting_speed(const SceneParameters& p, Setup& s) {
+  const double over = p.values.at("shifting_over_tip_speed");
+  if (!(over > 0.0)) return;
+  if (p.numerics.has("shifting_speed_m_s"))
+    p.numerics.fail("shifting_over_tip_speed", "expected shifting_over_tip_speed or shifting_speed_m_s, not both");
+  const double fastest = fastest_wall_speed(s.walls, s.box);
+  if (!(fastest > 0.0))
+    p.numerics.fail("shifting_over_tip_speed",
+                    fmt::format("{}: expected a moving wall to take the shifting speed from; no wall moves, so give "
+                                "shifting_speed_m_s",
+                                p.preset.empty() ? "shifting" : "preset " + p.preset));
+  s.numerics.shifting_speed = over * fastest;
+}
 
-  double min_distance = 0.0;
-  if (const auto f = root.object_if("fill")) {
-    min_distance = f->number_or("min_wall_distance_over_dx", 0.0, Range::closed(0.0, 2.0)) * s.numerics.dx;
-    f->done();
-  }
+// Tracer slabs along one axis (none: axis < 0).
+struct SceneTracers {
+  int axis = -1, slabs = 1;
+};
 
-  int tracer_axis = -1, tracer_slabs = 1;
+SceneTracers read_tracers(const Node& root) {
+  SceneTracers t;
   if (const auto tr = root.object_if("tracers")) {
-    tracer_axis = tr->choice("axis", {"x", "y", "z"})[0] - 'x';
-    tracer_slabs = static_cast<int>(tr->integer("slabs", 1, 1000));
+    t.axis = tr->choice("axis", {"x", "y", "z"})[0] - 'x';
+    t.slabs = static_cast<int>(tr->integer("slabs", 1, 1000));
     tr->done();
   }
+  return t;
+}
 
+void read_duration_and_output(const Node& root, Scene& sc) {
   sc.duration = root.number("duration_s", Range::positive());
   const Node out = root.object("output");
   sc.output.interval = out.number("interval_s", Range::positive());
@@ -172,25 +181,58 @@ Scene load_scene(const std::filesystem::path& path, const SceneOverrides& overri
   sc.output.vtk_interval = out.number_or("vtk_interval_s", sc.output.interval, Range::positive());
   sc.output.checkpoint_interval = out.number_or("checkpoint_interval_s", 0.0, Range::non_negative());
   out.done();
-  root.done();
+}
 
+// The particles: a lattice at dx on the walls' fluid side, `min_distance` [m] or more from them.
+void fill_scene(const Node& root, double min_distance, const SceneTracers& tracers, Setup& s) {
   try {
     s.particles = fill_lattice(s.box, s.numerics.dx, fluid_side_of(s.walls, min_distance));
   } catch (const InputError& e) {
     root.fail_here(e.what());  // the lattice's limits concern the box and dx together: the file names both
   }
   if (s.particles.size() == 0) root.fail("box", "expected a fluid domain that holds particles; the lattice found none");
-  if (tracer_axis >= 0) label_slabs(s.particles, s.box, tracer_axis, tracer_slabs);
+  if (tracers.axis >= 0) label_slabs(s.particles, s.box, tracers.axis, tracers.slabs);
+}
 
-  sc.resolved = root.raw();
-  sc.resolved["resolved_SI"] = {{"dx_m", s.numerics.dx},
-                                {"h_m", s.numerics.dx * s.numerics.h_over_dx},
-                                {"particles", s.particles.size()},
-                                {"body_force_m_s2", {s.body_force.x(), s.body_force.y(), s.body_force.z()}},
-                                {"shifting_speed_m_s", s.numerics.shifting_speed}};
-  if (!preset_name.empty()) sc.resolved["resolved_SI"]["numerics_preset"] = preset_name;
-  sc.resolved["parameters"] = nlohmann::json::object();
-  for (const auto& [key, v] : values) sc.resolved["parameters"][key] = parameter(key).value_json(v);
+// The file as read, with what it resolved to in SI units and every parameter's value.
+nlohmann::json resolved_scene(const Node& root, const Setup& s, const SceneParameters& p) {
+  nlohmann::json resolved = root.raw();
+  resolved["resolved_SI"] = {{"dx_m", s.numerics.dx},
+                             {"h_m", s.numerics.dx * s.numerics.h_over_dx},
+                             {"particles", s.particles.size()},
+                             {"body_force_m_s2", {s.body_force.x(), s.body_force.y(), s.body_force.z()}},
+                             {"shifting_speed_m_s", s.numerics.shifting_speed}};
+  if (!p.preset.empty()) resolved["resolved_SI"]["numerics_preset"] = p.preset;
+  resolved["parameters"] = nlohmann::json::object();
+  for (const auto& [key, v] : p.values) resolved["parameters"][key] = parameter(key).value_json(v);
+  return resolved;
+}
+
+}  // namespace
+
+Scene load_scene(const std::filesystem::path& path, const SceneOverrides& overrides) {
+  const Node root = config::load(path);
+  root.allow("note");
+  Scene sc;
+  sc.file = path.string();
+  Setup& s = sc.setup;
+  const SceneParameters parameters = read_parameters(root, overrides, s);
+  read_box(root, s.box);
+  for (const auto& w : root.objects("walls")) s.walls.push_back(load_wall(w, s.guard.max_mach * s.fluid.sound_speed));
+  s.body_force = vec3_or(root, "body_force_m_s2", 1.0);
+  set_shifting_speed(parameters, s);
+
+  double min_distance = 0.0;
+  if (const auto f = root.object_if("fill")) {
+    min_distance = f->number_or("min_wall_distance_over_dx", 0.0, Range::closed(0.0, 2.0)) * s.numerics.dx;
+    f->done();
+  }
+  const SceneTracers tracers = read_tracers(root);
+  read_duration_and_output(root, sc);
+  root.done();
+
+  fill_scene(root, min_distance, tracers, s);
+  sc.resolved = resolved_scene(root, s, parameters);
   return sc;
 }
 
