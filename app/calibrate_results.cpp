@@ -92,14 +92,22 @@ LibraryContents assemble_library(const calib::ElementSelection& sel, const Eleme
   return library;
 }
 
+namespace {
+
+// What became of the library, for the campaign's error: written or not, and which elements it lacks.
+std::string library_outcome(const LibraryContents& library, bool written) {
+  const auto& missing = library.missing;
+  if (missing.empty()) return written ? "library written" : "library not written";
+  if (written) return fmt::format("library written without {} (--partial)", fmt::join(missing, ", "));
+  return fmt::format("library not written: {} not calibrated{}", fmt::join(missing, ", "),
+                     library.elements.empty() ? "" : " (--partial writes the rest)");
+}
+
+}  // namespace
+
 int campaign_status(const ElementFits& fits, const LibraryContents& library, bool written) {
   if (fits.failures.empty() && library.missing.empty()) return 0;
-  const auto& missing = library.missing;
-  const std::string what =
-      fmt::format("{}\n{}", fmt::join(fits.failures, "\n"),
-                  written ? fmt::format("library written without {} (--partial)", fmt::join(missing, ", "))
-                          : fmt::format("library not written: {} not calibrated{}", fmt::join(missing, ", "),
-                                        library.elements.empty() ? "" : " (--partial writes the rest)"));
+  const std::string what = fmt::format("{}\n{}", fmt::join(fits.failures, "\n"), library_outcome(library, written));
   if (!is_output_rank()) return exit_code(fits.worst);
   if (fits.worst == calib::Failure::unstable) throw UnstableRunError(what);
   if (fits.worst == calib::Failure::input) throw InputError(what);

@@ -344,3 +344,17 @@ TEST(CalibCli, NumericalErrorsFromAConvergenceStudyGoBesideTheStatisticalOnesAnd
   EXPECT_NE(other_element.output.find("a study of C15, which this campaign does not simulate"), std::string::npos)
       << other_element.output;
 }
+
+TEST(CalibCli, AFailedMirrorCheckWithEveryElementFittedSaysTheLibraryIsWrittenAndNamesNoMissingElement) {
+  // C15 at 0.25 mm with the gap model is in the shipped run cache, its mirrored twin's runs are not: --check-mirror
+  // fails for C15-LH, but C15-LH itself is derived from C15, so the library lacks no element.
+  TempDir tmp;
+  const auto r = run_tsesim("-q calibrate --machine nano16 --elements C15,C15-LH --points 3 --extra-points 0 "
+                            "--dx-mm 0.25 --spin-up-rev 0 --gap-model --cached-only --check-mirror --cache " +
+                            (tmp.path() / "runs").string() + " -o " + tmp.path().string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("C15-LH"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("library written"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("library written without"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(tmp.path() / "library.json"));
+}
