@@ -2,14 +2,14 @@
 # C15's characteristic against the particle spacing, with and without the unresolved-gap model, extrapolated to zero
 # spacing (tsesim convergence). The runs without the model are in the shipped run cache (configs/library/runs/nano16);
 # those with it of the model's formulation 2 (docs/gap-model.md) are there from 0.6 to 0.2 mm. --gap-dx takes the gap
-# series' spacings in mm; --run computes the runs that are missing (0.15 mm: about an hour on 2 cores).
+# series' spacings in mm; --run computes the runs that are missing (0.15 mm: 1.6 h on 2 busy cores).
 # usage: bench/gap_convergence.sh [-o DIR] [--build DIR] [--run] [--element ID] [--gap-dx "DX ..."]
 set -euo pipefail
 REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # The repository's configs, from whatever folder this runs in.
 export TSESIM_CONFIG_DIR="${TSESIM_CONFIG_DIR:-$REPO/configs}"
 OUT="$REPO/out/gap-convergence" BUILD="$REPO/build" CACHED="--cached-only" ELEMENT=C15
-GAP_DX="0.6 0.5 0.4 0.3 0.25 0.2"
+GAP_DX="0.6 0.5 0.4 0.3 0.25 0.2 0.15"
 while [ $# -gt 0 ]; do
   case $1 in
   -o) OUT=${2:?-o needs a folder}; shift ;;
