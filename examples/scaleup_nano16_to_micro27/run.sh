@@ -29,16 +29,16 @@ wait "$given"
 # The cells halved: every rule's operating point and figures at 5 mm and at 2.5 mm cells, and how far apart
 # (cells.csv; the largest relative difference is printed). Rows pair by label and exponent; a rule that has an
 # answer at one cell length only stops the script.
-awk -F, 'NR == FNR { if (FNR > 1) half[$1 "," $2] = $0; next }
-  FNR == 1 { n = split($0, name, ","); print "label,quantity,value_5mm,value_2.5mm,relative_difference"; next }
+awk -F, -v csv="$out/cells.csv" 'NR == FNR { if (FNR > 1) half[$1 "," $2] = $0; next }
+  FNR == 1 { n = split($0, name, ","); print "label,quantity,value_5mm,value_2.5mm,relative_difference" > csv; next }
   { key = $1 "," $2; label = $2 == "" ? $1 : $1 " x=" $2
-    if (!(key in half)) { printf "cells halved: %s has no answer at 2.5 mm cells\n", label > "/dev/stderr"; missing = 1; next }
+    if (!(key in half)) { printf "cells halved: %s has no answer at 2.5 mm cells\n", label; missing = 1; next }
     split(half[key], h, ",")
     for (k = 3; k <= n; ++k) {
       if ($k == "" || h[k] == "") continue
       d = ($k == 0) ? 0 : (h[k] - $k) / $k; if (d < 0) d = -d
       if (d > worst) { worst = d; where = label " " name[k] }
-      printf "%s,%s,%.8g,%.8g,%.3e\n", label, name[k], $k, h[k], d }
+      printf "%s,%s,%.8g,%.8g,%.3e\n", label, name[k], $k, h[k], d > csv }
   }
-  END { printf "cells halved: largest relative difference %.2e (%s)\n", worst, where > "/dev/stderr"; exit missing }' \
-  "$out/derived-2.5mm-cells/tradeoff.csv" "$out/derived/tradeoff.csv" > "$out/cells.csv"
+  END { printf "cells halved: largest relative difference %.2e (%s)\n", worst, where; exit missing }' \
+  "$out/derived-2.5mm-cells/tradeoff.csv" "$out/derived/tradeoff.csv" >&2
